@@ -1,0 +1,27 @@
+#pragma once
+// LU factorisation without pivoting of a square band matrix, stored row by row with
+// kl sub- and ku super-diagonals (row r holds columns r-kl .. r+ku contiguously).
+// The film Jacobians it serves are diagonally dominant by columns (Poiseuille: an
+// M-matrix; upwind Couette and storage add to the diagonal), so no pivoting is needed;
+// a vanishing pivot is reported instead. Storage is allocated once, in resize().
+#include <cstddef>
+#include <vector>
+
+namespace rotorsim {
+
+class BandedLU {
+ public:
+  void resize(int n, int kl, int ku);
+  void setZero();
+  double& at(int row, int col) { return a_[static_cast<std::size_t>(row) * width_ + (col - row + kl_)]; }
+  // In place; false if a pivot is not finite or below tiny * |row scale|.
+  bool factorize();
+  void solve(double* rhs) const;  // overwrites rhs with the solution
+  int size() const { return n_; }
+
+ private:
+  int n_ = 0, kl_ = 0, ku_ = 0, width_ = 0;
+  std::vector<double> a_;
+};
+
+}  // namespace rotorsim

@@ -1,0 +1,434 @@
+// Finite-volume Reynolds solver with mass-conserving cavitation (paper Eq. 2, 13; MODEL.md §3).
+//
+// Per solver cell P the balance of volume flow (net outflow + storage = 0) is
+//   Q_e - Q_w + Q_n - Q_s + Q_edge + A * d(F h)/dt = 0,
+//   Q_e = -(h_e^3 / 12 eta) (p_E - p_P) / dx * dz  +  U_m h_e F_upwind * dz      (Eq. 13)
+// with the Couette term first-order upwind in F and the exact gap at the face.
+// The time term is the product rule of backward Euler on F h:
+//   d(F h)/dt ~ h (F - F_old) / dt + F dh/dt,
+// where dh/dt comes from the bodies' velocities. It keeps the previous F per cell, is
+// well defined for any dt (dt -> infinity is the stationary solve), and lets the film force
+// depend on positions and velocities as a rotor's equation of motion expects.
+//
+// One unknown u per cell serves the pressure and the cavitated zone alike:
+//   two-phase:        p = u, F = F(p, T) of Eq. 11 (clamped to [0, 1]);
+//   half-Sommerfeld:  p = u, F = 1 (linear), sub-ambient p set to ambient afterwards;
+//   Elrod (p-theta):  u >= 0: p = p_cav + u, theta = 1;  u < 0: p = p_cav, theta = 1 + u/P,
+//                     a "universal variable" form of the Elrod-Adams complementarity.
+// Newton-Raphson on the cyclic band system (FilmGrid's folded numbering), warm-started from
+// the last solution.
+#include "core/film/ReynoldsSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/film/BandedLU.h"
+#include "core/film/FilmGrid.h"
+#include "core/film/ShortBearingSolution.h"
+#include "core/film/SupplyMask.h"
+#include "core/film/TwoPhaseModel.h"
+
+namespace rotorsim {
+
+struct ReynoldsSolver::Impl {
+  FilmSpec spec;
+  FilmGrid grid;
+  SupplyMask supply;
+  BandedLU jacobian;
+  FilmResult result;
+
+  // Per column (the gap does not vary along z: no tilt).
+  std::vector<double> hCentre, hFace, hDot;
+  // Per solver cell.
+  std::vector<double> u, p, F, dpdu, dFdu, Fold, residual, netOutflow, rhs;
+  std::vector<unsigned char> edgeActive;
+
+  double uMean = 0.0;        // U_m [m/s]
+  double pTransition = 0.0;  // two-phase p_tr at the film temperature [Pa]
+  double elrodScale = 1.0;   // P of theta = 1 + u/P [Pa]
+  double flowScale = 1.0;    // residual scale [m^3/s]
+  double conductanceRef = 1.0;
+  double squeezeMagnitude = 0.0;
+
+  explicit Impl(const FilmSpec& s) : spec(s) {
+    validate();
+    grid = makeFilmGrid(spec);
+    const int n = grid.solverCells();
+    for (auto* v : {&hCentre, &hFace, &hDot}) v->assign(grid.columns, 0.0);
+    for (auto* v : {&u, &p, &F, &dpdu, &dFdu, &Fold, &residual, &netOutflow, &rhs}) v->assign(n, 0.0);
+    edgeActive.assign(n, 1);
+    jacobian.resize(n, grid.halfBandwidth(), grid.halfBandwidth());
+    markGrooves(spec, grid, supply);
+    const int full = spec.cellsCircumferential * spec.cellsAxial;
+    result.cellsCircumferential = spec.cellsCircumferential;
+    result.cellsAxial = spec.cellsAxial;
+    result.pressure.assign(full, spec.ambientPressure);
+    result.fraction.assign(full, 1.0);
+    result.gap.assign(full, spec.clearance);
+    result.supplyCell.assign(full, 0);
+    pTransition = transitionPressure(spec.twoPhase, spec.temperature);
+    resetToFlooded();
+  }
+
+  void validate() const {
+    auto need = [](bool ok, const char* what) {
+      if (!ok) throw std::invalid_argument(std::string("film spec: ") + what);
+    };
+    need(spec.radius > 0 && std::isfinite(spec.radius), "radius must be > 0");
+    need(spec.length > 0 && std::isfinite(spec.length), "length must be > 0");
+    need(spec.clearance > 0 && std::isfinite(spec.clearance), "clearance must be > 0");
+    need(spec.viscosity > 0 && std::isfinite(spec.viscosity), "viscosity must be > 0");
+    need(spec.temperature > 0, "temperature must be > 0 K");
+    need(spec.ambientPressure >= 0, "ambient pressure must be >= 0 (absolute)");
+    need(spec.cellsCircumferential >= 8, "at least 8 cells around the circumference");
+    need(spec.cellsAxial >= 2, "at least 2 cells along the length");
+  }
+
+  void resetToFlooded() {
+    const CavitationModel m = spec.model;
+    const double start = (m == CavitationModel::Elrod)
+                             ? std::max(0.0, spec.ambientPressure - spec.cavitationPressure)
+                             : std::max(spec.ambientPressure, pTransition);
+    std::fill(u.begin(), u.end(), start);
+    std::fill(Fold.begin(), Fold.end(), 1.0);
+  }
+
+  // --- kinematics -> gap, speeds, scales --------------------------------------------
+  void setKinematics(const FilmKinematics& k) {
+    const double ex = k.innerPosition.x - k.outerPosition.x;
+    const double ey = k.innerPosition.y - k.outerPosition.y;
+    const double vx = k.innerVelocity.x - k.outerVelocity.x;
+    const double vy = k.innerVelocity.y - k.outerVelocity.y;
+    const double c = spec.clearance;
+    for (int i = 0; i < grid.columns; ++i) {
+      hCentre[i] = c - ex * grid.cosCentre[i] - ey * grid.sinCentre[i];  // MODEL.md §3
+      hFace[i] = c - ex * grid.cosFace[i] - ey * grid.sinFace[i];
+      hDot[i] = -vx * grid.cosCentre[i] - vy * grid.sinCentre[i];
+    }
+    uMean = 0.5 * spec.radius * (k.innerSpin + k.outerSpin);
+    squeezeMagnitude = std::hypot(vx, vy);
+    conductanceRef = c * c * c / (12.0 * spec.viscosity) * grid.dz / grid.dx;
+    double supplyDp = 0.0;
+    for (size_t cidx = 0; cidx < supply.pressure.size(); ++cidx)
+      if (supply.kind[cidx] != SupplyKind::None)
+        supplyDp = std::max(supplyDp, std::abs(supply.pressure[cidx] - spec.ambientPressure));
+    flowScale = std::max({std::abs(uMean) * c * grid.dz, squeezeMagnitude * grid.cellArea,
+                          conductanceRef * std::max(supplyDp, 1.0)});
+    elrodScale = std::max(12.0 * spec.viscosity * std::abs(uMean) * grid.dx / (c * c), 1.0e3);
+    markHoles(spec, grid, k, supply);
+    for (int cidx = 0; cidx < grid.solverCells(); ++cidx)
+      if (supply.kind[cidx] != SupplyKind::None) u[cidx] = heldUnknown(supply.pressure[cidx]);
+  }
+
+  double heldUnknown(double pressure) const {
+    return spec.model == CavitationModel::Elrod ? pressure - spec.cavitationPressure : pressure;
+  }
+
+  // --- the cavitation model: unknown -> (p, F) ----------------------------------------
+  void mapCells() {
+    const int n = grid.solverCells();
+    switch (spec.model) {
+      case CavitationModel::TwoPhase:
+        for (int c = 0; c < n; ++c) {
+          const LubricantFractionValue v = lubricantFraction(spec.twoPhase, u[c], spec.temperature);
+          p[c] = u[c];
+          dpdu[c] = 1.0;
+          F[c] = v.fraction;
+          dFdu[c] = v.derivative;
+          // Free edge (paper, end of Sect. 3): p = p_amb where the edge cell is in the
+          // pressure zone, dp/dz = 0 where it is cavitated.
+          edgeActive[c] = v.fraction >= 1.0;
+        }
+        break;
+      case CavitationModel::HalfSommerfeld:
+        for (int c = 0; c < n; ++c) {
+          p[c] = u[c];
+          dpdu[c] = 1.0;
+          F[c] = 1.0;
+          dFdu[c] = 0.0;
+        }
+        break;
+      case CavitationModel::Elrod:
+        for (int c = 0; c < n; ++c) {
+          if (u[c] >= 0.0) {
+            p[c] = spec.cavitationPressure + u[c];
+            dpdu[c] = 1.0;
+            F[c] = 1.0;
+            dFdu[c] = 0.0;
+          } else {
+            p[c] = spec.cavitationPressure;
+            dpdu[c] = 0.0;
+            F[c] = std::max(0.0, 1.0 + u[c] / elrodScale);
+            dFdu[c] = 1.0 / elrodScale;  // kept at theta = 0 too, so the row never vanishes
+          }
+        }
+        break;
+      case CavitationModel::ShortBearing:
+        break;
+    }
+  }
+
+  // --- residual and Jacobian ----------------------------------------------------------
+  // Assembles R (net outflow + storage per cell, Dirichlet rows for held cells) and, when
+  // withJacobian, dR/du into the band matrix. Returns max |R| / flowScale over all cells.
+  double assemble(double invDt, bool withJacobian) {
+    const FilmGrid& g = grid;
+    const int N = g.columns, m = g.solvedAxial;
+    const double twelveEta = 12.0 * spec.viscosity;
+    std::fill(netOutflow.begin(), netOutflow.end(), 0.0);
+    if (withJacobian) jacobian.setZero();
+    auto held = [&](int c) { return supply.kind[c] != SupplyKind::None; };
+    auto addJ = [&](int rowCell, int colCell, double v) {
+      if (held(rowCell)) return;
+      const int ri = rowCell / m, rj = rowCell % m, ci = colCell / m, cj = colCell % m;
+      jacobian.at(g.row(ri, rj), g.row(ci, cj)) += v;
+    };
+    const double Um = uMean;
+    // Circumferential faces (periodic): Poiseuille + upwind Couette.
+    for (int i = 0; i < N; ++i) {
+      const int iE = (i + 1 == N) ? 0 : i + 1;
+      const double he = hFace[i];
+      const double gE = he * he * he / twelveEta * g.dz / g.dx;
+      const double couette = Um * he * g.dz;
+      for (int j = 0; j < m; ++j) {
+        const int P = g.cell(i, j), E = g.cell(iE, j);
+        const double Fup = Um >= 0.0 ? F[P] : F[E];
+        const double Q = -gE * (p[E] - p[P]) + couette * Fup;
+        netOutflow[P] += Q;
+        netOutflow[E] -= Q;
+        if (withJacobian) {
+          const double dQdP = gE * dpdu[P] + (Um >= 0.0 ? couette * dFdu[P] : 0.0);
+          const double dQdE = -gE * dpdu[E] + (Um < 0.0 ? couette * dFdu[E] : 0.0);
+          addJ(P, P, dQdP);
+          addJ(P, E, dQdE);
+          addJ(E, P, -dQdP);
+          addJ(E, E, -dQdE);
+        }
+      }
+    }
+    // Axial faces inside the column, the free edge(s) and the storage term.
+    for (int i = 0; i < N; ++i) {
+      const double h = hCentre[i];
+      const double h3 = h * h * h / twelveEta;
+      const double gN = h3 * g.dx / g.dz;
+      const double gEdge = h3 * g.dx / (0.5 * g.dz);
+      for (int j = 0; j + 1 < m; ++j) {
+        const int P = g.cell(i, j), Nn = g.cell(i, j + 1);
+        const double Q = -gN * (p[Nn] - p[P]);
+        netOutflow[P] += Q;
+        netOutflow[Nn] -= Q;
+        if (withJacobian) {
+          addJ(P, P, gN * dpdu[P]);
+          addJ(P, Nn, -gN * dpdu[Nn]);
+          addJ(Nn, P, -gN * dpdu[P]);
+          addJ(Nn, Nn, gN * dpdu[Nn]);
+        }
+      }
+      const int edges = g.symmetric ? 1 : 2;
+      for (int e = 0; e < edges; ++e) {
+        const int P = g.cell(i, e == 0 ? 0 : m - 1);
+        if (!edgeActive[P]) continue;
+        netOutflow[P] += gEdge * (p[P] - spec.ambientPressure);
+        if (withJacobian) addJ(P, P, gEdge * dpdu[P]);
+      }
+      for (int j = 0; j < m; ++j) {
+        const int P = g.cell(i, j);
+        netOutflow[P] += g.cellArea * (h * (F[P] - Fold[P]) * invDt + F[P] * hDot[i]);
+        if (withJacobian) addJ(P, P, g.cellArea * (h * invDt + hDot[i]) * dFdu[P]);
+      }
+    }
+    double worst = 0.0;
+    for (int c = 0; c < g.solverCells(); ++c) {
+      if (held(c)) {
+        residual[c] = conductanceRef * (u[c] - heldUnknown(supply.pressure[c]));
+        if (withJacobian) jacobian.at(g.row(c / m, c % m), g.row(c / m, c % m)) = conductanceRef;
+      } else {
+        residual[c] = netOutflow[c];
+      }
+      worst = std::max(worst, std::abs(residual[c]));
+    }
+    return worst / flowScale;
+  }
+
+  // Keeps Newton out of the kinks of the cavitation models (DESIGN.md, film solver notes).
+  void safeguard(int c, double before) {
+    double& x = u[c];
+    if (!std::isfinite(x)) {
+      x = before;
+      return;
+    }
+    if (spec.model == CavitationModel::TwoPhase) {
+      const double top = pTransition;
+      // A cell crossing the transition from the full film is put just below it: beyond,
+      // dF/dp differs (alpha_B/p_tr against 0) and the linear step overshoots.
+      if (before >= top && x < top) x = std::max(x, top * (1.0 - 1e-3));
+      if (x <= 0.0) x = 0.1 * std::max(before, 0.0);  // keep p >= 0
+    } else if (spec.model == CavitationModel::Elrod) {
+      if (x < -elrodScale) x = -elrodScale;  // theta >= 0
+    }
+  }
+
+  bool newton(double invDt, double tolerance, int maxIterations) {
+    const int n = grid.solverCells();
+    const int m = grid.solvedAxial;
+    result.converged = false;
+    for (int it = 0; it <= maxIterations; ++it) {
+      mapCells();
+      const double norm = assemble(invDt, true);
+      result.residualNorm = norm;
+      result.newtonIterations = it;
+      if (norm <= tolerance) {
+        result.converged = true;
+        return true;
+      }
+      if (it == maxIterations) break;
+      if (!jacobian.factorize()) return false;
+      for (int c = 0; c < n; ++c) rhs[grid.row(c / m, c % m)] = -residual[c];
+      jacobian.solve(rhs.data());
+      for (int c = 0; c < n; ++c) {
+        if (supply.kind[c] != SupplyKind::None) continue;
+        const double before = u[c];
+        u[c] += rhs[grid.row(c / m, c % m)];
+        safeguard(c, before);
+      }
+    }
+    return false;
+  }
+
+  // --- results ------------------------------------------------------------------------
+  void collectResults(double invDt) {
+    const FilmGrid& g = grid;
+    const int N = g.columns, m = g.solvedAxial;
+    mapCells();
+    assemble(invDt, false);  // netOutflow at the final state
+    const double pa = spec.ambientPressure;
+    const bool halfSommerfeld = spec.model == CavitationModel::HalfSommerfeld;
+    const double mirror = g.symmetric ? 2.0 : 1.0;
+    const double eta = spec.viscosity;
+    double fx = 0, fy = 0, torqueIn = 0, torqueOut = 0, side = 0, groove = 0, hole = 0, storage = 0;
+    double pMax = -std::numeric_limits<double>::infinity(), fMin = 1.0;
+    const double du = 2.0 * uMeanRelativeHalf;  // u_outer - u_inner
+    auto reported = [&](int c) { return halfSommerfeld ? std::max(p[c], pa) : p[c]; };
+    for (int i = 0; i < N; ++i) {
+      const int iE = (i + 1) % N, iW = (i + N - 1) % N;
+      const double h = hCentre[i];
+      const double h3 = h * h * h / (12.0 * eta);
+      const double gEdge = h3 * g.dx / (0.5 * g.dz);
+      for (int j = 0; j < m; ++j) {
+        const int c = g.cell(i, j);
+        const double pc = reported(c);
+        const double dA = g.cellArea;
+        fx -= (pc - pa) * g.cosCentre[i] * dA;
+        fy -= (pc - pa) * g.sinCentre[i] * dA;
+        // Shear on the two surfaces (MODEL.md §3): Couette part carried by the oil share F
+        // of the cell, Poiseuille part by the pressure gradient.
+        const double dpdx = (reported(g.cell(iE, j)) - reported(g.cell(iW, j))) / (2.0 * g.dx);
+        const double shareF = halfSommerfeld ? 1.0 : F[c];
+        const double couette = eta * du / h * shareF;
+        torqueIn += (couette - 0.5 * h * dpdx) * dA;
+        torqueOut += (-couette - 0.5 * h * dpdx) * dA;
+        storage += g.cellArea * (h * (F[c] - Fold[c]) * invDt + F[c] * hDot[i]);
+        if (supply.kind[c] == SupplyKind::Groove) groove += netOutflow[c];
+        if (supply.kind[c] == SupplyKind::Hole) hole += netOutflow[c];
+        pMax = std::max(pMax, pc);
+        if (supply.kind[c] == SupplyKind::None) fMin = std::min(fMin, F[c]);
+      }
+      const int edges = g.symmetric ? 1 : 2;
+      for (int e = 0; e < edges; ++e) {
+        const int c = g.cell(i, e == 0 ? 0 : m - 1);
+        if (edgeActive[c]) side += gEdge * (p[c] - pa);
+      }
+    }
+    result.forceOnInner = {mirror * fx, mirror * fy};
+    result.forceOnOuter = {-mirror * fx, -mirror * fy};
+    result.torqueOnInner = mirror * spec.radius * torqueIn;
+    result.torqueOnOuter = mirror * (spec.radius + spec.clearance) * torqueOut;
+    result.sideFlow = mirror * side;
+    result.grooveFlow = mirror * groove;
+    result.holeFlow = mirror * hole;
+    result.supplyFlow = result.grooveFlow + result.holeFlow;
+    result.storageRate = mirror * storage;
+    result.maxPressure = pMax;
+    result.minFraction = fMin;
+    double hMin = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < N; ++i) hMin = std::min({hMin, hCentre[i], hFace[i]});
+    result.minGap = std::min(hMin, spec.clearance - eccentricity);
+    for (int i = 0; i < N; ++i)
+      for (int jf = 0; jf < g.cellsAxial; ++jf) {
+        const int c = g.solverCellOfFull(i, jf);
+        const int k = i * g.cellsAxial + jf;
+        result.pressure[k] = reported(c);
+        result.fraction[k] = F[c];
+        result.gap[k] = hCentre[i];
+        result.supplyCell[k] = supply.kind[c] != SupplyKind::None;
+      }
+  }
+
+  double uMeanRelativeHalf = 0.0;  // (u_outer - u_inner) / 2
+  double eccentricity = 0.0;
+
+  const FilmResult& solve(const FilmKinematics& k, double invDt, bool stationary) {
+    setKinematics(k);
+    uMeanRelativeHalf = 0.5 * spec.radius * (k.outerSpin - k.innerSpin);
+    eccentricity = std::hypot(k.innerPosition.x - k.outerPosition.x,
+                              k.innerPosition.y - k.outerPosition.y);
+    if (spec.model == CavitationModel::ShortBearing) {
+      solveShortBearing(spec, grid, k, result);
+      return result;
+    }
+    const double tol = stationary ? spec.newtonTolerance : spec.stepTolerance;
+    bool ok = newton(invDt, tol, spec.newtonMaxIterations);
+    if (!ok && stationary) ok = pseudoTransient(k, tol);
+    collectResults(invDt);
+    result.converged = ok;
+    return result;
+  }
+
+  // Fallback of the stationary solve: march in pseudo-time with growing steps from the
+  // flooded film, then Newton on the stationary equations from there.
+  bool pseudoTransient(const FilmKinematics& k, double tol) {
+    resetToFlooded();
+    setKinematics(k);
+    const double omega = std::max(std::abs(uMean) / spec.radius, 1.0);
+    double dt = 0.05 / omega;
+    int total = 0;
+    for (int s = 0; s < 200; ++s) {
+      if (!newton(1.0 / dt, 1e-6, 40)) {
+        dt *= 0.25;
+        continue;
+      }
+      total += result.newtonIterations;
+      for (int c = 0; c < grid.solverCells(); ++c) Fold[c] = F[c];
+      dt *= 1.5;
+      if (s > 20 && newton(0.0, tol, 30)) {
+        result.newtonIterations += total;
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+ReynoldsSolver::ReynoldsSolver(const FilmSpec& spec) : impl_(std::make_unique<Impl>(spec)) {}
+ReynoldsSolver::~ReynoldsSolver() = default;
+
+const FilmResult& ReynoldsSolver::solveStationary(const FilmKinematics& k) {
+  const FilmResult& r = impl_->solve(k, 0.0, true);
+  std::copy(impl_->F.begin(), impl_->F.end(), impl_->Fold.begin());
+  return r;
+}
+
+const FilmResult& ReynoldsSolver::step(const FilmKinematics& k, double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("film step: dt must be > 0");
+  return impl_->solve(k, 1.0 / dt, false);
+}
+
+void ReynoldsSolver::acceptStep() { std::copy(impl_->F.begin(), impl_->F.end(), impl_->Fold.begin()); }
+void ReynoldsSolver::resetToFlooded() { impl_->resetToFlooded(); }
+const FilmResult& ReynoldsSolver::result() const { return impl_->result; }
+const FilmSpec& ReynoldsSolver::spec() const { return impl_->spec; }
+
+}  // namespace rotorsim

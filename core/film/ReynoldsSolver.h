@@ -1,0 +1,40 @@
+#pragma once
+// Finite-volume solver of the mass-conserving Reynolds equation (paper Eq. 2, 13) on the
+// unrolled, cell-centred film grid, periodic in phi. One object per film; all buffers are
+// allocated at construction, so a solve allocates nothing.
+#include <memory>
+
+#include "core/film/FilmKinematics.h"
+#include "core/film/FilmResult.h"
+#include "core/film/FilmSpec.h"
+
+namespace rotorsim {
+
+class ReynoldsSolver {
+ public:
+  explicit ReynoldsSolver(const FilmSpec& spec);
+  ~ReynoldsSolver();
+  ReynoldsSolver(const ReynoldsSolver&) = delete;
+  ReynoldsSolver& operator=(const ReynoldsSolver&) = delete;
+
+  // Steady film for the given positions, velocities and spins: the time term reduces to
+  // F * dh/dt (squeeze from the given velocities), as for dynamic coefficients.
+  const FilmResult& solveStationary(const FilmKinematics& k);
+
+  // One backward-Euler step of length dt from the stored previous state. Does not change
+  // the stored state: call acceptStep() once the caller accepts the step.
+  const FilmResult& step(const FilmKinematics& k, double dt);
+  void acceptStep();
+
+  // The previous state (lubricant fraction per solver cell) the next step starts from.
+  // Set after a stationary solve; saved/restored by the run-up's resume.
+  void resetToFlooded();
+  const FilmResult& result() const;
+  const FilmSpec& spec() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotorsim

@@ -1,0 +1,17 @@
+#pragma once
+// Ocvirk's short-bearing solution (L/D -> 0: the circumferential Poiseuille flow is
+// neglected) with the half-Sommerfeld condition, in closed form for any kinematics:
+//   d/dz( h^3/(12 eta) dp/dz ) = U_m dh/dx + dh/dt  =: G(phi)
+//   p - p_amb = 6 eta G / h^3 * (z^2 - L^2/4),   set to 0 where negative.
+// Ocvirk & DuBois, NACA TN 2808 (1952); the steady closed forms are in ORACLES.md.
+#include "core/film/FilmGrid.h"
+#include "core/film/FilmKinematics.h"
+#include "core/film/FilmResult.h"
+#include "core/film/FilmSpec.h"
+
+namespace rotorsim {
+
+void solveShortBearing(const FilmSpec& spec, const FilmGrid& grid, const FilmKinematics& k,
+                       FilmResult& result);
+
+}  // namespace rotorsim

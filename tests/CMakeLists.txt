@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests live next to the module they test: tests/core/<module>/, tests/render/.
+file(GLOB_RECURSE CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(core_tests ${CORE_TEST_SOURCES})
+target_link_libraries(core_tests PRIVATE rotorsim_core GTest::gtest_main)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+file(GLOB_RECURSE RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+if(RENDER_TEST_SOURCES)
+  add_executable(render_tests ${RENDER_TEST_SOURCES})
+  target_link_libraries(render_tests PRIVATE rotorsim_render GTest::gtest_main)
+  target_compile_definitions(render_tests PRIVATE ROTORSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
+
+# Command-line tests: the program as a user runs it (exit codes, JSON keys).
+add_subdirectory(app)
+
+if(ROTORSIM_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
