@@ -1,0 +1,622 @@
+#include "core/io/RunFile.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/InputError.h"
+
+namespace rotorsim {
+namespace {
+
+constexpr int kFormatVersion = 1;
+
+// HDF5 prints its error stack to stderr by default; failures here become exceptions with
+// a message instead. The setting is per thread in a thread-safe libhdf5.
+class QuietHdf5 {
+ public:
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+hid_t check(hid_t id, const char* what, const std::string& where) {
+  if (id < 0) throw std::runtime_error(fmt::format("HDF5: {} failed for {}", what, where));
+  return id;
+}
+void check(herr_t status, const char* what, const std::string& where, int) {
+  if (status < 0) throw std::runtime_error(fmt::format("HDF5: {} failed for {}", what, where));
+}
+
+// Closes an HDF5 handle of any kind when it goes out of scope.
+struct Handle {
+  hid_t id = H5I_INVALID_HID;
+  Handle() = default;
+  explicit Handle(hid_t h) : id(h) {}
+  Handle(Handle&& o) noexcept : id(o.id) { o.id = H5I_INVALID_HID; }
+  Handle& operator=(Handle&& o) noexcept {
+    std::swap(id, o.id);
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() {
+    if (id >= 0) H5Oclose_any(id);
+  }
+  static void H5Oclose_any(hid_t h) {
+    switch (H5Iget_type(h)) {
+      case H5I_FILE: H5Fclose(h); break;
+      case H5I_GROUP: H5Gclose(h); break;
+      case H5I_DATASET: H5Dclose(h); break;
+      case H5I_DATASPACE: H5Sclose(h); break;
+      case H5I_DATATYPE: H5Tclose(h); break;
+      case H5I_ATTR: H5Aclose(h); break;
+      case H5I_GENPROP_LST: H5Pclose(h); break;
+      default: break;
+    }
+  }
+  operator hid_t() const { return id; }
+};
+
+Handle stringType() {
+  Handle t(H5Tcopy(H5T_C_S1));
+  H5Tset_size(t, H5T_VARIABLE);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+void writeStringAttr(hid_t loc, const char* name, const std::string& value) {
+  if (H5Aexists(loc, name) > 0) H5Adelete(loc, name);
+  Handle type = stringType();
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(check(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate", name));
+  const char* p = value.c_str();
+  check(H5Awrite(attr, type, &p), "H5Awrite", name, 0);
+}
+
+template <class T>
+void writeScalarAttr(hid_t loc, const char* name, hid_t type, T value) {
+  if (H5Aexists(loc, name) > 0) {
+    Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
+    check(H5Awrite(attr, type, &value), "H5Awrite", name, 0);
+    return;
+  }
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(check(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate", name));
+  check(H5Awrite(attr, type, &value), "H5Awrite", name, 0);
+}
+
+std::string readStringAttr(hid_t loc, const char* name, const std::string& file) {
+  if (H5Aexists(loc, name) <= 0)
+    throw InputError(fmt::format("{}: not a rotorsim run file (attribute '{}' missing)", file, name));
+  Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
+  Handle type = stringType();
+  char* p = nullptr;
+  check(H5Aread(attr, type, &p), "H5Aread", name, 0);
+  std::string s = p ? p : "";
+  H5free_memory(p);
+  return s;
+}
+
+double readDoubleAttr(hid_t loc, const char* name, const std::string& file) {
+  if (H5Aexists(loc, name) <= 0)
+    throw InputError(fmt::format("{}: not a rotorsim run file (attribute '{}' missing)", file, name));
+  Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
+  double v = 0;
+  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), "H5Aread", name, 0);
+  return v;
+}
+
+int readIntAttr(hid_t loc, const char* name, const std::string& file) {
+  if (H5Aexists(loc, name) <= 0)
+    throw InputError(fmt::format("{}: not a rotorsim run file (attribute '{}' missing)", file, name));
+  Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
+  int v = 0;
+  check(H5Aread(attr, H5T_NATIVE_INT, &v), "H5Aread", name, 0);
+  return v;
+}
+
+void writeStringDataset(hid_t loc, const char* name, const std::vector<std::string>& values,
+                        bool scalar) {
+  Handle type = stringType();
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  const hsize_t n = values.size();
+  Handle space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr));
+  Handle ds(check(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                  "H5Dcreate", name));
+  if (!ptrs.empty()) check(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "H5Dwrite", name, 0);
+}
+
+std::vector<std::string> readStringDataset(hid_t loc, const char* name, const std::string& file) {
+  if (H5Lexists(loc, name, H5P_DEFAULT) <= 0)
+    throw InputError(fmt::format("{}: not a rotorsim run file (dataset '{}' missing)", file, name));
+  Handle ds(check(H5Dopen2(loc, name, H5P_DEFAULT), "H5Dopen", name));
+  Handle space(H5Dget_space(ds));
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<char*> ptrs(static_cast<std::size_t>(std::max<hssize_t>(n, 0)), nullptr);
+  std::vector<std::string> out;
+  if (ptrs.empty()) return out;
+  Handle type = stringType();
+  check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "H5Dread", name, 0);
+  for (char* p : ptrs) out.emplace_back(p ? p : "");
+  H5Dvlen_reclaim(type, space, H5P_DEFAULT, ptrs.data());
+  return out;
+}
+
+// An extendible dataset of rank 1 (columns == 0) or 2 ([n, columns]), chunked by rows.
+Handle createSeries(hid_t loc, const char* name, hid_t type, std::size_t columns, hsize_t chunkRows) {
+  const int rank = columns == 0 ? 1 : 2;
+  hsize_t dims[2] = {0, columns}, maxdims[2] = {H5S_UNLIMITED, columns};
+  hsize_t chunk[2] = {chunkRows, std::max<hsize_t>(columns, 1)};
+  Handle space(H5Screate_simple(rank, dims, maxdims));
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_chunk(dcpl, rank, chunk);
+  return Handle(check(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                      "H5Dcreate", name));
+}
+
+Handle createField(hid_t loc, const char* name, int nPhi, int nZ) {
+  hsize_t dims[3] = {0, hsize_t(nPhi), hsize_t(nZ)};
+  hsize_t maxdims[3] = {H5S_UNLIMITED, hsize_t(nPhi), hsize_t(nZ)};
+  hsize_t chunk[3] = {1, hsize_t(nPhi), hsize_t(nZ)};
+  Handle space(H5Screate_simple(3, dims, maxdims));
+  Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_chunk(dcpl, 3, chunk);
+  // Level-1 deflate: the F fields are mostly 1.0 and shrink several-fold at little cost.
+  if (H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0) H5Pset_deflate(dcpl, 1);
+  return Handle(check(H5Dcreate2(loc, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT),
+                      "H5Dcreate", name));
+}
+
+// Writes rows [row0, row0 + rows) of a rank-1/2/3 dataset from contiguous memory.
+void writeRows(hid_t ds, hid_t memType, hsize_t row0, hsize_t rows, const void* data, const char* name) {
+  Handle fspace0(H5Dget_space(ds));
+  const int rank = H5Sget_simple_extent_ndims(fspace0);
+  hsize_t dims[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(fspace0, dims, nullptr);
+  dims[0] = row0 + rows;
+  check(H5Dset_extent(ds, dims), "H5Dset_extent", name, 0);
+  Handle fspace(H5Dget_space(ds));
+  hsize_t start[3] = {row0, 0, 0}, count[3] = {rows, dims[1], dims[2]};
+  check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select", name, 0);
+  Handle mspace(H5Screate_simple(rank, count, nullptr));
+  check(H5Dwrite(ds, memType, mspace, fspace, H5P_DEFAULT, data), "H5Dwrite", name, 0);
+}
+
+template <class T>
+std::vector<T> readAll(hid_t loc, const char* name, hid_t memType, const std::string& file) {
+  if (H5Lexists(loc, name, H5P_DEFAULT) <= 0)
+    throw InputError(fmt::format("{}: not a rotorsim run file (dataset '{}' missing)", file, name));
+  Handle ds(check(H5Dopen2(loc, name, H5P_DEFAULT), "H5Dopen", name));
+  Handle space(H5Dget_space(ds));
+  std::vector<T> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  if (!out.empty()) check(H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "H5Dread", name, 0);
+  return out;
+}
+
+// The /timeseries channels in file order. kind: 0 = scalar per sample, 1 = dof, 2 = ring,
+// 3 = film (double), 4 = film (uint8).
+struct ChannelDef {
+  const char* name;
+  int kind;
+};
+constexpr ChannelDef kChannels[] = {
+    {"time_s", 0},          {"rotor_speed_Hz", 0},  {"dof", 1},           {"ring_speed_Hz", 2},
+    {"film_force_x_N", 3},  {"film_force_y_N", 3},  {"torque_inner_Nm", 3}, {"torque_outer_Nm", 3},
+    {"h_min_m", 3},         {"p_max_Pa", 3},        {"F_min", 3},         {"contact", 4},
+};
+constexpr int kChannelCount = sizeof(kChannels) / sizeof(kChannels[0]);
+
+std::size_t columnsOf(int kind, const RunLayout& l) {
+  switch (kind) {
+    case 0: return 0;
+    case 1: return l.dofNames.size();
+    case 2: return l.ringNames.size();
+    default: return l.filmNames.size();
+  }
+}
+
+RunLayout readLayout(hid_t file, const std::string& path) {
+  if (H5Lexists(file, "meta", H5P_DEFAULT) <= 0 || H5Lexists(file, "timeseries", H5P_DEFAULT) <= 0)
+    throw InputError(fmt::format("{}: not a rotorsim run file (no /meta or /timeseries)", path));
+  Handle meta(check(H5Gopen2(file, "meta", H5P_DEFAULT), "H5Gopen", "/meta"));
+  Handle ts(check(H5Gopen2(file, "timeseries", H5P_DEFAULT), "H5Gopen", "/timeseries"));
+  RunLayout l;
+  l.sampleRate = readDoubleAttr(meta, "sample_rate_Hz", path);
+  l.fieldInterval = readDoubleAttr(meta, "field_interval_s", path);
+  l.dofNames = readStringDataset(ts, "dof_names", path);
+  l.ringNames = readStringDataset(ts, "ring_names", path);
+  l.filmNames = readStringDataset(ts, "film_names", path);
+  if (!l.filmNames.empty()) {
+    Handle fields(check(H5Gopen2(file, "fields", H5P_DEFAULT), "H5Gopen", "/fields"));
+    for (const auto& name : l.filmNames) {
+      Handle g(check(H5Gopen2(fields, name.c_str(), H5P_DEFAULT), "H5Gopen", name));
+      l.filmCellsCircumferential.push_back(readIntAttr(g, "N_phi", path));
+      l.filmCellsAxial.push_back(readIntAttr(g, "N_z", path));
+    }
+  }
+  return l;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------
+
+struct RunFileWriter::Impl {
+  std::string path;
+  Handle file, meta, series, fields;
+  struct Channel {
+    Handle ds;
+    std::size_t columns = 0;  // 0 = rank 1
+    bool bytes = false;       // uint8 channel
+    std::vector<double> block;
+    std::vector<std::uint8_t> blockBytes;
+  };
+  Channel channels[kChannelCount];
+  struct Film {
+    Handle group, p, F, time;
+    hsize_t snapshots = 0;
+  };
+  std::vector<Film> films;
+  int blockSamples = 256;
+  double lastTime = 0.0;
+  bool finished = false;
+
+  void allocateBlocks(const RunLayout& l) {
+    for (int c = 0; c < kChannelCount; ++c) {
+      auto& ch = channels[c];
+      ch.columns = columnsOf(kChannels[c].kind, l);
+      ch.bytes = kChannels[c].kind == 4;
+      const std::size_t width = std::max<std::size_t>(ch.columns, 1);
+      if (ch.bytes) ch.blockBytes.assign(width * blockSamples, 0);
+      else ch.block.assign(width * blockSamples, 0.0);
+    }
+  }
+};
+
+RunSample RunSample::sizedFor(const RunLayout& l) {
+  RunSample s;
+  const std::size_t nf = l.filmNames.size();
+  s.dof.assign(l.dofNames.size(), 0.0);
+  s.ringSpeed.assign(l.ringNames.size(), 0.0);
+  for (auto* v : {&s.filmForceX, &s.filmForceY, &s.torqueInner, &s.torqueOuter, &s.minGap,
+                  &s.maxPressure, &s.minFraction})
+    v->assign(nf, 0.0);
+  s.contact.assign(nf, 0);
+  return s;
+}
+
+RunFileWriter::RunFileWriter(Impl* impl) : impl_(impl) {}
+
+RunFileWriter::RunFileWriter(RunFileWriter&& o) noexcept
+    : impl_(o.impl_), layout_(std::move(o.layout_)), written_(o.written_), buffered_(o.buffered_) {
+  o.impl_ = nullptr;
+}
+
+RunFileWriter::RunFileWriter(const std::string& path, const RunLayout& layout, const RunMeta& meta,
+                             int blockSamples)
+    : layout_(layout) {
+  const std::size_t nf = layout.filmNames.size();
+  if (layout.filmCellsCircumferential.size() != nf || layout.filmCellsAxial.size() != nf)
+    throw std::invalid_argument("RunFileWriter: one grid size per film needed");
+  for (const auto& n : layout.filmNames)
+    if (n.empty() || n.find('/') != std::string::npos || n == ".")
+      throw std::invalid_argument("RunFileWriter: film name '" + n + "' is not a valid group name");
+  QuietHdf5 quiet;
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  impl->blockSamples = std::max(blockSamples, 1);
+  impl->file = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+  if (impl->file.id < 0)
+    throw InputError(fmt::format("{}: cannot create the run file (is the folder writable?)", path));
+  impl->meta = Handle(check(H5Gcreate2(impl->file, "meta", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate", "/meta"));
+  writeScalarAttr(impl->meta, "format_version", H5T_NATIVE_INT, kFormatVersion);
+  writeStringAttr(impl->meta, "program_version", meta.programVersion);
+  writeStringAttr(impl->meta, "model", meta.model);
+  writeStringAttr(impl->meta, "status", "interrupted");
+  writeScalarAttr(impl->meta, "stop_time_s", H5T_NATIVE_DOUBLE, 0.0);
+  writeScalarAttr(impl->meta, "sample_rate_Hz", H5T_NATIVE_DOUBLE, layout.sampleRate);
+  writeScalarAttr(impl->meta, "field_interval_s", H5T_NATIVE_DOUBLE, layout.fieldInterval);
+  writeStringDataset(impl->meta, "config_toml", {meta.configToml}, true);
+
+  impl->series = Handle(check(H5Gcreate2(impl->file, "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate", "/timeseries"));
+  writeStringDataset(impl->series, "dof_names", layout.dofNames, false);
+  writeStringDataset(impl->series, "ring_names", layout.ringNames, false);
+  writeStringDataset(impl->series, "film_names", layout.filmNames, false);
+  impl->allocateBlocks(layout);
+  const hsize_t chunkRows = static_cast<hsize_t>(impl->blockSamples);
+  for (int c = 0; c < kChannelCount; ++c) {
+    auto& ch = impl->channels[c];
+    if (kChannels[c].kind != 0 && ch.columns == 0) continue;  // no such columns: omitted
+    ch.ds = createSeries(impl->series, kChannels[c].name, ch.bytes ? H5T_NATIVE_UINT8 : H5T_NATIVE_DOUBLE,
+                         ch.columns, chunkRows);
+  }
+  impl->fields = Handle(check(H5Gcreate2(impl->file, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate", "/fields"));
+  for (std::size_t f = 0; f < nf; ++f) {
+    Impl::Film film;
+    const auto& name = layout.filmNames[f];
+    film.group = Handle(check(H5Gcreate2(impl->fields, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate", name));
+    writeScalarAttr(film.group, "N_phi", H5T_NATIVE_INT, layout.filmCellsCircumferential[f]);
+    writeScalarAttr(film.group, "N_z", H5T_NATIVE_INT, layout.filmCellsAxial[f]);
+    film.time = createSeries(film.group, "time_s", H5T_NATIVE_DOUBLE, 0, 64);
+    film.p = createField(film.group, "p_Pa", layout.filmCellsCircumferential[f], layout.filmCellsAxial[f]);
+    film.F = createField(film.group, "F", layout.filmCellsCircumferential[f], layout.filmCellsAxial[f]);
+    impl->films.push_back(std::move(film));
+  }
+  check(H5Fflush(impl->file, H5F_SCOPE_LOCAL), "H5Fflush", path, 0);
+  impl_ = impl.release();
+}
+
+RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, int blockSamples) {
+  QuietHdf5 quiet;
+  if (!std::filesystem::exists(path) || H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(fmt::format("{}: no run file to resume (missing or not HDF5)", path));
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  impl->blockSamples = std::max(blockSamples, 1);
+  impl->file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+  if (impl->file.id < 0) throw InputError(fmt::format("{}: cannot open the run file for writing", path));
+  RunLayout layout = readLayout(impl->file, path);
+  impl->meta = Handle(check(H5Gopen2(impl->file, "meta", H5P_DEFAULT), "H5Gopen", "/meta"));
+  impl->series = Handle(check(H5Gopen2(impl->file, "timeseries", H5P_DEFAULT), "H5Gopen", "/timeseries"));
+  impl->fields = Handle(check(H5Gopen2(impl->file, "fields", H5P_DEFAULT), "H5Gopen", "/fields"));
+  impl->allocateBlocks(layout);
+  // Keep the samples up to resumeTime (times increase along the file).
+  const auto time = readAll<double>(impl->series, "time_s", H5T_NATIVE_DOUBLE, path);
+  const hsize_t keep = static_cast<hsize_t>(
+      std::upper_bound(time.begin(), time.end(), resumeTime) - time.begin());
+  for (int c = 0; c < kChannelCount; ++c) {
+    auto& ch = impl->channels[c];
+    if (kChannels[c].kind != 0 && ch.columns == 0) continue;
+    ch.ds = Handle(check(H5Dopen2(impl->series, kChannels[c].name, H5P_DEFAULT), "H5Dopen", kChannels[c].name));
+    hsize_t dims[2] = {keep, ch.columns};
+    check(H5Dset_extent(ch.ds, dims), "H5Dset_extent", kChannels[c].name, 0);
+  }
+  for (const auto& name : layout.filmNames) {
+    Impl::Film film;
+    film.group = Handle(check(H5Gopen2(impl->fields, name.c_str(), H5P_DEFAULT), "H5Gopen", name));
+    film.time = Handle(check(H5Dopen2(film.group, "time_s", H5P_DEFAULT), "H5Dopen", name));
+    film.p = Handle(check(H5Dopen2(film.group, "p_Pa", H5P_DEFAULT), "H5Dopen", name));
+    film.F = Handle(check(H5Dopen2(film.group, "F", H5P_DEFAULT), "H5Dopen", name));
+    const auto t = readAll<double>(film.group, "time_s", H5T_NATIVE_DOUBLE, path);
+    film.snapshots = static_cast<hsize_t>(std::upper_bound(t.begin(), t.end(), resumeTime) - t.begin());
+    hsize_t d1[1] = {film.snapshots};
+    check(H5Dset_extent(film.time, d1), "H5Dset_extent", name, 0);
+    for (hid_t ds : {film.p.id, film.F.id}) {
+      Handle sp(H5Dget_space(ds));
+      hsize_t d3[3];
+      H5Sget_simple_extent_dims(sp, d3, nullptr);
+      d3[0] = film.snapshots;
+      check(H5Dset_extent(ds, d3), "H5Dset_extent", name, 0);
+    }
+    impl->films.push_back(std::move(film));
+  }
+  impl->lastTime = keep > 0 ? time[keep - 1] : 0.0;
+  writeStringAttr(impl->meta, "status", "interrupted");
+  writeScalarAttr(impl->meta, "stop_time_s", H5T_NATIVE_DOUBLE, impl->lastTime);
+  check(H5Fflush(impl->file, H5F_SCOPE_LOCAL), "H5Fflush", path, 0);
+  RunFileWriter w(impl.release());
+  w.layout_ = std::move(layout);
+  w.written_ = keep;
+  return w;
+}
+
+RunFileWriter::~RunFileWriter() {
+  if (!impl_) return;
+  try {
+    flush();
+  } catch (...) {
+    // A destructor must not throw; the file keeps what the last successful flush wrote.
+  }
+  delete impl_;  // Handles close datasets, groups, then the file
+}
+
+void RunFileWriter::appendSample(const RunSample& s) {
+  const auto& l = layout_;
+  const std::size_t nf = l.filmNames.size();
+  if (s.dof.size() != l.dofNames.size() || s.ringSpeed.size() != l.ringNames.size() ||
+      s.filmForceX.size() != nf || s.filmForceY.size() != nf || s.torqueInner.size() != nf ||
+      s.torqueOuter.size() != nf || s.minGap.size() != nf || s.maxPressure.size() != nf ||
+      s.minFraction.size() != nf || s.contact.size() != nf)
+    throw std::invalid_argument("RunFileWriter::appendSample: sample does not match the layout");
+  auto& ch = impl_->channels;
+  const std::size_t r = buffered_;
+  auto put = [r](Impl::Channel& c, const double* v) {
+    const std::size_t w = std::max<std::size_t>(c.columns, 1);
+    std::copy(v, v + w, c.block.begin() + r * w);
+  };
+  put(ch[0], &s.time);
+  put(ch[1], &s.rotorSpeed);
+  if (!s.dof.empty()) put(ch[2], s.dof.data());
+  if (!s.ringSpeed.empty()) put(ch[3], s.ringSpeed.data());
+  if (nf > 0) {
+    put(ch[4], s.filmForceX.data());
+    put(ch[5], s.filmForceY.data());
+    put(ch[6], s.torqueInner.data());
+    put(ch[7], s.torqueOuter.data());
+    put(ch[8], s.minGap.data());
+    put(ch[9], s.maxPressure.data());
+    put(ch[10], s.minFraction.data());
+    std::copy(s.contact.begin(), s.contact.end(), ch[11].blockBytes.begin() + r * nf);
+  }
+  impl_->lastTime = s.time;
+  if (++buffered_ >= static_cast<std::size_t>(impl_->blockSamples)) flush();
+}
+
+void RunFileWriter::flush() {
+  QuietHdf5 quiet;
+  if (buffered_ > 0) {
+    for (int c = 0; c < kChannelCount; ++c) {
+      auto& ch = impl_->channels[c];
+      if (ch.ds.id < 0) continue;
+      if (ch.bytes)
+        writeRows(ch.ds, H5T_NATIVE_UINT8, written_, buffered_, ch.blockBytes.data(), kChannels[c].name);
+      else
+        writeRows(ch.ds, H5T_NATIVE_DOUBLE, written_, buffered_, ch.block.data(), kChannels[c].name);
+    }
+    written_ += buffered_;
+    buffered_ = 0;
+  }
+  writeScalarAttr(impl_->meta, "stop_time_s", H5T_NATIVE_DOUBLE, impl_->lastTime);
+  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+}
+
+void RunFileWriter::appendFields(int film, double time, std::span<const double> p,
+                                 std::span<const double> F) {
+  if (film < 0 || film >= static_cast<int>(impl_->films.size()))
+    throw std::invalid_argument("RunFileWriter::appendFields: no such film");
+  const std::size_t cells = static_cast<std::size_t>(layout_.filmCellsCircumferential[film]) *
+                            static_cast<std::size_t>(layout_.filmCellsAxial[film]);
+  if (p.size() != cells || F.size() != cells)
+    throw std::invalid_argument("RunFileWriter::appendFields: field size does not match the grid");
+  QuietHdf5 quiet;
+  auto& f = impl_->films[film];
+  const std::string& name = layout_.filmNames[film];
+  writeRows(f.time, H5T_NATIVE_DOUBLE, f.snapshots, 1, &time, name.c_str());
+  writeRows(f.p, H5T_NATIVE_DOUBLE, f.snapshots, 1, p.data(), name.c_str());
+  writeRows(f.F, H5T_NATIVE_DOUBLE, f.snapshots, 1, F.data(), name.c_str());
+  ++f.snapshots;
+  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+}
+
+void RunFileWriter::finish(const std::string& status, double stopTime) {
+  flush();
+  QuietHdf5 quiet;
+  impl_->lastTime = stopTime;
+  writeStringAttr(impl_->meta, "status", status);
+  writeScalarAttr(impl_->meta, "stop_time_s", H5T_NATIVE_DOUBLE, stopTime);
+  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  impl_->finished = true;
+}
+
+// ---------------------------------------------------------------------------------------
+
+namespace {
+Handle openForRead(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("{}: no such run file", path));
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw InputError(fmt::format("{}: empty file, not an HDF5 run file", path));
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(fmt::format("{}: not an HDF5 file", path));
+  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  if (file.id < 0) throw InputError(fmt::format("{}: cannot open the HDF5 file (damaged?)", path));
+  return file;
+}
+}  // namespace
+
+RunData readRunFile(const std::string& path) {
+  QuietHdf5 quiet;
+  try {
+    Handle file = openForRead(path);
+    RunData run;
+    run.layout = readLayout(file, path);
+    Handle meta(check(H5Gopen2(file, "meta", H5P_DEFAULT), "H5Gopen", "/meta"));
+    run.meta.programVersion = readStringAttr(meta, "program_version", path);
+    run.meta.model = readStringAttr(meta, "model", path);
+    run.meta.status = readStringAttr(meta, "status", path);
+    run.meta.stopTime = readDoubleAttr(meta, "stop_time_s", path);
+    const auto config = readStringDataset(meta, "config_toml", path);
+    run.meta.configToml = config.empty() ? "" : config.front();
+
+    Handle ts(check(H5Gopen2(file, "timeseries", H5P_DEFAULT), "H5Gopen", "/timeseries"));
+    auto& s = run.series;
+    s.time = readAll<double>(ts, "time_s", H5T_NATIVE_DOUBLE, path);
+    s.rotorSpeed = readAll<double>(ts, "rotor_speed_Hz", H5T_NATIVE_DOUBLE, path);
+    s.samples = s.time.size();
+    const auto& l = run.layout;
+    const std::size_t n = s.samples, nf = l.filmNames.size();
+    auto read = [&](const char* name, std::size_t cols) {
+      return cols == 0 ? std::vector<double>() : readAll<double>(ts, name, H5T_NATIVE_DOUBLE, path);
+    };
+    s.dof = read("dof", l.dofNames.size());
+    s.ringSpeed = read("ring_speed_Hz", l.ringNames.size());
+    s.filmForceX = read("film_force_x_N", nf);
+    s.filmForceY = read("film_force_y_N", nf);
+    s.torqueInner = read("torque_inner_Nm", nf);
+    s.torqueOuter = read("torque_outer_Nm", nf);
+    s.minGap = read("h_min_m", nf);
+    s.maxPressure = read("p_max_Pa", nf);
+    s.minFraction = read("F_min", nf);
+    if (nf > 0) s.contact = readAll<std::uint8_t>(ts, "contact", H5T_NATIVE_UINT8, path);
+    // Every channel must hold the same number of rows, or the file is inconsistent.
+    auto rowsOk = [n](const auto& v, std::size_t cols) { return v.size() == n * cols; };
+    if (s.rotorSpeed.size() != n || !rowsOk(s.dof, l.dofNames.size()) ||
+        !rowsOk(s.ringSpeed, l.ringNames.size()) || !rowsOk(s.filmForceX, nf) ||
+        !rowsOk(s.minFraction, nf) || !rowsOk(s.contact, nf))
+      throw InputError(fmt::format("{}: inconsistent /timeseries (channels of different lengths)", path));
+    if (nf > 0) {
+      Handle fields(check(H5Gopen2(file, "fields", H5P_DEFAULT), "H5Gopen", "/fields"));
+      for (const auto& name : l.filmNames) {
+        Handle g(check(H5Gopen2(fields, name.c_str(), H5P_DEFAULT), "H5Gopen", name));
+        run.snapshotTimes.push_back(readAll<double>(g, "time_s", H5T_NATIVE_DOUBLE, path));
+      }
+    }
+    return run;
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const InputError*>(&e)) throw;
+    throw InputError(fmt::format("{}: unreadable run file ({})", path, e.what()));
+  }
+}
+
+FieldSnapshot readFieldSnapshot(const std::string& path, int film, std::size_t index) {
+  QuietHdf5 quiet;
+  Handle file = openForRead(path);
+  const RunLayout l = readLayout(file, path);
+  if (film < 0 || film >= static_cast<int>(l.filmNames.size()))
+    throw InputError(fmt::format("{}: no film #{} (the file has {})", path, film, l.filmNames.size()));
+  Handle fields(check(H5Gopen2(file, "fields", H5P_DEFAULT), "H5Gopen", "/fields"));
+  Handle g(check(H5Gopen2(fields, l.filmNames[film].c_str(), H5P_DEFAULT), "H5Gopen", l.filmNames[film]));
+  FieldSnapshot snap;
+  snap.cellsCircumferential = l.filmCellsCircumferential[film];
+  snap.cellsAxial = l.filmCellsAxial[film];
+  const auto times = readAll<double>(g, "time_s", H5T_NATIVE_DOUBLE, path);
+  if (index >= times.size())
+    throw InputError(fmt::format("{}: film '{}' has {} snapshots, asked for #{}", path,
+                                 l.filmNames[film], times.size(), index));
+  snap.time = times[index];
+  const std::size_t cells = static_cast<std::size_t>(snap.cellsCircumferential) * snap.cellsAxial;
+  for (auto [name, out] : {std::pair{"p_Pa", &snap.pressure}, std::pair{"F", &snap.fraction}}) {
+    Handle ds(check(H5Dopen2(g, name, H5P_DEFAULT), "H5Dopen", name));
+    Handle fspace(H5Dget_space(ds));
+    hsize_t start[3] = {index, 0, 0};
+    hsize_t count[3] = {1, hsize_t(snap.cellsCircumferential), hsize_t(snap.cellsAxial)};
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    Handle mspace(H5Screate_simple(3, count, nullptr));
+    out->assign(cells, 0.0);
+    check(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, out->data()), "H5Dread", name, 0);
+  }
+  return snap;
+}
+
+std::vector<double> columnOf(const std::vector<double>& table, std::size_t samples,
+                             std::size_t columns, std::size_t c) {
+  std::vector<double> out(samples);
+  for (std::size_t k = 0; k < samples; ++k) out[k] = table[k * columns + c];
+  return out;
+}
+
+std::vector<double> dofColumn(const RunData& run, const std::string& name) {
+  const auto& names = run.layout.dofNames;
+  for (std::size_t c = 0; c < names.size(); ++c)
+    if (names[c] == name) return columnOf(run.series.dof, run.series.samples, names.size(), c);
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+  throw InputError(fmt::format("run file: no dof named '{}' (dofs: {})", name, all));
+}
+
+}  // namespace rotorsim

@@ -1,0 +1,256 @@
+// The HDF5 run file: round trip, interrupted and crashed writers, resume, bad files.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "core/InputError.h"
+#include "core/io/RunFile.h"
+
+namespace rotorsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path tempFile(const std::string& name) {
+  return fs::temp_directory_path() / ("rotorsim_runfile_" + std::to_string(::getpid()) + "_" + name);
+}
+
+RunLayout testLayout() {
+  RunLayout l;
+  l.dofNames = {"S2.x", "S2.y", "B1.theta_x"};
+  l.ringNames = {"B1.ring", "B2.ring"};
+  l.filmNames = {"B1.inner", "B1.outer"};
+  l.filmCellsCircumferential = {8, 6};
+  l.filmCellsAxial = {4, 3};
+  l.sampleRate = 20000.0;
+  l.fieldInterval = 1e-3;
+  return l;
+}
+
+RunMeta testMeta() {
+  RunMeta m;
+  m.programVersion = "0.1.0";
+  m.model = "two-phase";
+  m.configToml = "[run]\nduration = 5.0 # s\nname = \"Zürich\"\n";
+  return m;
+}
+
+// Sample k: every value a distinct, non-round function of k and the column, so a swapped
+// column or an off-by-one row cannot pass.
+void fillSample(RunSample& s, int k, double offset = 0.0) {
+  s.time = k / 20000.0;
+  s.rotorSpeed = 333.0 + 0.1 * k + offset;
+  for (std::size_t c = 0; c < s.dof.size(); ++c) s.dof[c] = std::sin(0.1 * k + c) * 1e-6 + offset;
+  for (std::size_t c = 0; c < s.ringSpeed.size(); ++c) s.ringSpeed[c] = 100.0 + k + 0.5 * c;
+  for (std::size_t f = 0; f < s.filmForceX.size(); ++f) {
+    s.filmForceX[f] = 1.5 * k + f;
+    s.filmForceY[f] = -2.5 * k - f;
+    s.torqueInner[f] = 1e-4 * k + f;
+    s.torqueOuter[f] = -1e-4 * k - f;
+    s.minGap[f] = 1e-6 / (1 + k + f);
+    s.maxPressure[f] = 1e5 * (1 + k) + f;
+    s.minFraction[f] = 1.0 - 1e-3 * k - 0.1 * f;
+    s.contact[f] = static_cast<std::uint8_t>((k + f) % 2);
+  }
+}
+
+void expectSample(const RunData& run, std::size_t k, double offset = 0.0) {
+  RunSample s = RunSample::sizedFor(run.layout);
+  fillSample(s, static_cast<int>(k), offset);
+  const auto& ts = run.series;
+  const std::size_t nd = run.layout.dofNames.size(), nr = run.layout.ringNames.size(),
+                    nf = run.layout.filmNames.size();
+  ASSERT_LT(k, ts.samples);
+  EXPECT_EQ(ts.time[k], s.time);
+  EXPECT_EQ(ts.rotorSpeed[k], s.rotorSpeed);
+  for (std::size_t c = 0; c < nd; ++c) EXPECT_EQ(ts.dof[k * nd + c], s.dof[c]);
+  for (std::size_t c = 0; c < nr; ++c) EXPECT_EQ(ts.ringSpeed[k * nr + c], s.ringSpeed[c]);
+  for (std::size_t f = 0; f < nf; ++f) {
+    EXPECT_EQ(ts.filmForceX[k * nf + f], s.filmForceX[f]);
+    EXPECT_EQ(ts.filmForceY[k * nf + f], s.filmForceY[f]);
+    EXPECT_EQ(ts.torqueInner[k * nf + f], s.torqueInner[f]);
+    EXPECT_EQ(ts.torqueOuter[k * nf + f], s.torqueOuter[f]);
+    EXPECT_EQ(ts.minGap[k * nf + f], s.minGap[f]);
+    EXPECT_EQ(ts.maxPressure[k * nf + f], s.maxPressure[f]);
+    EXPECT_EQ(ts.minFraction[k * nf + f], s.minFraction[f]);
+    EXPECT_EQ(ts.contact[k * nf + f], s.contact[f]);
+  }
+}
+
+std::vector<double> field(int film, int snap, int cells, double base) {
+  std::vector<double> v(cells);
+  for (int i = 0; i < cells; ++i) v[i] = base + 1000.0 * film + 10.0 * snap + i;
+  return v;
+}
+
+TEST(RunFile, RoundTripIsBitExact) {
+  const auto path = tempFile("roundtrip.h5");
+  const RunLayout layout = testLayout();
+  {
+    RunFileWriter w(path.string(), layout, testMeta(), 7);  // 7: blocks do not divide 50
+    RunSample s = RunSample::sizedFor(layout);
+    for (int k = 0; k < 50; ++k) {
+      fillSample(s, k);
+      w.appendSample(s);
+      if (k % 20 == 0)
+        for (int f = 0; f < 2; ++f) {
+          const int cells = layout.filmCellsCircumferential[f] * layout.filmCellsAxial[f];
+          w.appendFields(f, s.time, field(f, k / 20, cells, 1e5), field(f, k / 20, cells, 0.5));
+        }
+    }
+    w.finish("complete", 49 / 20000.0);
+  }
+  const RunData run = readRunFile(path.string());
+  EXPECT_EQ(run.meta.status, "complete");
+  EXPECT_EQ(run.meta.model, "two-phase");
+  EXPECT_EQ(run.meta.programVersion, "0.1.0");
+  EXPECT_EQ(run.meta.configToml, testMeta().configToml);
+  EXPECT_EQ(run.meta.stopTime, 49 / 20000.0);
+  EXPECT_EQ(run.layout.dofNames, layout.dofNames);
+  EXPECT_EQ(run.layout.ringNames, layout.ringNames);
+  EXPECT_EQ(run.layout.filmNames, layout.filmNames);
+  EXPECT_EQ(run.layout.filmCellsCircumferential, layout.filmCellsCircumferential);
+  EXPECT_EQ(run.layout.filmCellsAxial, layout.filmCellsAxial);
+  EXPECT_EQ(run.layout.sampleRate, 20000.0);
+  EXPECT_EQ(run.layout.fieldInterval, 1e-3);
+  ASSERT_EQ(run.series.samples, 50u);
+  for (std::size_t k = 0; k < 50; ++k) expectSample(run, k);
+  ASSERT_EQ(run.snapshotTimes.size(), 2u);
+  ASSERT_EQ(run.snapshotTimes[1].size(), 3u);
+  EXPECT_EQ(run.snapshotTimes[1][2], 40 / 20000.0);
+  const FieldSnapshot snap = readFieldSnapshot(path.string(), 1, 2);
+  EXPECT_EQ(snap.cellsCircumferential, 6);
+  EXPECT_EQ(snap.cellsAxial, 3);
+  EXPECT_EQ(snap.pressure, field(1, 2, 18, 1e5));
+  EXPECT_EQ(snap.fraction, field(1, 2, 18, 0.5));
+  EXPECT_EQ(dofColumn(run, "S2.y")[10], run.series.dof[10 * 3 + 1]);
+  EXPECT_THROW(dofColumn(run, "S9.x"), InputError);
+  EXPECT_THROW(readFieldSnapshot(path.string(), 0, 3), InputError);
+  fs::remove(path);
+}
+
+TEST(RunFile, WriterDestroyedMidRunLeavesInterruptedFile) {
+  const auto path = tempFile("interrupted.h5");
+  const RunLayout layout = testLayout();
+  {
+    RunFileWriter w(path.string(), layout, testMeta(), 8);
+    RunSample s = RunSample::sizedFor(layout);
+    for (int k = 0; k < 20; ++k) {  // 2 full blocks + 4 buffered rows
+      fillSample(s, k);
+      w.appendSample(s);
+    }
+  }  // no finish(): e.g. an exception unwinding the run loop
+  const RunData run = readRunFile(path.string());
+  EXPECT_EQ(run.meta.status, "interrupted");
+  ASSERT_EQ(run.series.samples, 20u);  // the destructor wrote the buffered rows
+  EXPECT_EQ(run.meta.stopTime, 19 / 20000.0);
+  expectSample(run, 19);
+  fs::remove(path);
+}
+
+TEST(RunFile, ProcessKilledAfterAFlushLeavesReadableFile) {
+  // A child process writes 2 blocks and 4 more buffered rows, then dies without closing
+  // anything (_exit skips destructors and H5Fclose). The file must hold the flushed blocks.
+  const auto path = tempFile("killed.h5");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    try {
+      const RunLayout layout = testLayout();
+      auto* w = new RunFileWriter(path.string(), layout, testMeta(), 8);  // leaked on purpose
+      RunSample s = RunSample::sizedFor(layout);
+      for (int k = 0; k < 20; ++k) {
+        fillSample(s, k);
+        w->appendSample(s);
+      }
+      ::_exit(0);
+    } catch (...) {
+      ::_exit(3);
+    }
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const RunData run = readRunFile(path.string());
+  EXPECT_EQ(run.meta.status, "interrupted");
+  ASSERT_EQ(run.series.samples, 16u);
+  EXPECT_EQ(run.meta.stopTime, 15 / 20000.0);
+  expectSample(run, 15);
+  fs::remove(path);
+}
+
+TEST(RunFile, UsableFromAnotherThread) {
+  const auto path = tempFile("thread.h5");
+  const RunLayout layout = testLayout();
+  RunFileWriter w(path.string(), layout, testMeta(), 5);
+  std::thread recorder([&] {
+    RunSample s = RunSample::sizedFor(layout);
+    for (int k = 0; k < 12; ++k) {
+      fillSample(s, k);
+      w.appendSample(s);
+    }
+  });
+  recorder.join();
+  w.finish("failed: step size collapsed at t = 0.5 s", 11 / 20000.0);
+  const RunData run = readRunFile(path.string());
+  EXPECT_EQ(run.meta.status, "failed: step size collapsed at t = 0.5 s");
+  ASSERT_EQ(run.series.samples, 12u);
+  expectSample(run, 11);
+  fs::remove(path);
+}
+
+TEST(RunFile, ReopenDropsSamplesAfterResumeTimeAndContinues) {
+  const auto path = tempFile("resume.h5");
+  const RunLayout layout = testLayout();
+  {
+    RunFileWriter w(path.string(), layout, testMeta(), 6);
+    RunSample s = RunSample::sizedFor(layout);
+    for (int k = 0; k < 30; ++k) {
+      fillSample(s, k);
+      w.appendSample(s);
+      if (k == 10 || k == 25) w.appendFields(0, s.time, field(0, k, 32, 1e5), field(0, k, 32, 0.5));
+    }
+  }
+  {
+    RunFileWriter w = RunFileWriter::reopen(path.string(), 19 / 20000.0);
+    EXPECT_EQ(w.samplesWritten(), 20u);
+    RunSample s = RunSample::sizedFor(w.layout());
+    for (int k = 20; k < 30; ++k) {
+      fillSample(s, k, 1.0);  // different values: the resumed part must be the new one
+      w.appendSample(s);
+    }
+    w.finish("complete", 29 / 20000.0);
+  }
+  const RunData run = readRunFile(path.string());
+  EXPECT_EQ(run.meta.status, "complete");
+  ASSERT_EQ(run.series.samples, 30u);
+  expectSample(run, 19, 0.0);
+  expectSample(run, 20, 1.0);
+  expectSample(run, 29, 1.0);
+  ASSERT_EQ(run.snapshotTimes[0].size(), 1u);  // the snapshot at k = 25 was after 19
+  fs::remove(path);
+}
+
+TEST(RunFile, BadFilesAreInputErrors) {
+  const auto empty = tempFile("empty.h5");
+  { std::ofstream(empty.string()); }
+  EXPECT_THROW(readRunFile(empty.string()), InputError);
+  const auto text = tempFile("text.h5");
+  { std::ofstream(text.string()) << "this is not HDF5\n"; }
+  EXPECT_THROW(readRunFile(text.string()), InputError);
+  EXPECT_THROW(readRunFile(tempFile("missing.h5").string()), InputError);
+  EXPECT_THROW(RunFileWriter("/nonexistent/dir/run.h5", testLayout(), testMeta()), InputError);
+  EXPECT_THROW(RunFileWriter::reopen(text.string(), 0.0), InputError);
+  fs::remove(empty);
+  fs::remove(text);
+}
+
+}  // namespace
+}  // namespace rotorsim
