@@ -1,0 +1,28 @@
+# The drawing library: off-screen GL context (OSMesa core profile, EGL surfaceless),
+# the project's own shaders, Dear ImGui text, plots, figures, PNG and image comparison.
+find_package(PNG REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# libimgui-dev ships a static libimgui.a whose font code needs Debian's libstb.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+# shaders/*.glsl are embedded into the binary at build time: EmbedShaders.cmake writes one
+# .cpp with every source as a byte array, so the program needs no files at run time.
+file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
+add_custom_command(
+  OUTPUT ${SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUT=${SHADER_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
+  DEPENDS ${SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedShaders.cmake
+  COMMENT "Embedding shaders/*.glsl"
+  VERBATIM)
+
+file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(rotorsim_render STATIC ${RENDER_SOURCES} ${SHADER_CPP})
+target_include_directories(rotorsim_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rotorsim_render
+  PUBLIC rotorsim_core
+  PRIVATE PNG::PNG PkgConfig::OSMESA PkgConfig::EGL PkgConfig::IMGUI)
+target_compile_definitions(rotorsim_render PRIVATE
+  ROTORSIM_FONT_DIR="/usr/share/fonts/truetype/dejavu")

@@ -1,0 +1,35 @@
+#pragma once
+// Flat-coloured 2D primitives in pixel coordinates (origin top-left, y down), collected as
+// a triangle list for shaders/plot.*.glsl. Lines are triangles too (core-profile GL has no
+// wide lines): a polyline becomes a strip with mitred joins, antialiased by multisampling.
+#include <vector>
+
+#include "render/Image.h"
+#include "render/PolylineThinning.h"
+
+namespace rotorsim {
+
+struct ColorVertex {
+  float x, y;
+  std::uint8_t r, g, b, a;
+};
+
+struct Canvas {
+  std::vector<ColorVertex> vertices;  // triangle list
+
+  void fillTriangle(Point2 a, Point2 b, Point2 c, Rgba8 ca, Rgba8 cb, Rgba8 cc);
+  void fillTriangle(Point2 a, Point2 b, Point2 c, Rgba8 color) { fillTriangle(a, b, c, color, color, color); }
+  void fillRect(float x0, float y0, float x1, float y1, Rgba8 color);
+  void strokeRect(float x0, float y0, float x1, float y1, float width, Rgba8 color);
+  void fillConvex(const std::vector<Point2>& points, Rgba8 color);
+  void fillCircle(Point2 centre, float radius, Rgba8 color);
+  void line(Point2 a, Point2 b, float width, Rgba8 color);
+  // Mitred joins (a bevel where the mitre would exceed 2 widths); butt ends.
+  void polyline(const std::vector<Point2>& points, float width, Rgba8 color, bool closed = false);
+  // One colour per point, interpolated along the line (e.g. a fading orbit trace).
+  void polyline(const std::vector<Point2>& points, const std::vector<Rgba8>& colors, float width);
+  void dashedPolyline(const std::vector<Point2>& points, float width, Rgba8 color, float dash, float gap);
+  void circle(Point2 centre, float radius, float width, Rgba8 color);
+};
+
+}  // namespace rotorsim

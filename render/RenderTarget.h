@@ -1,0 +1,33 @@
+#pragma once
+// A multisampled framebuffer (colour + depth renderbuffers) and a single-sample one it is
+// resolved into before read-back. Read-back flips GL's bottom-up rows to top-down.
+#include "render/GlApi.h"
+#include "render/Image.h"
+
+namespace rotorsim {
+
+class RenderTarget {
+ public:
+  // samples is clamped to GL_MAX_SAMPLES (4 on llvmpipe); 1 = no multisampling.
+  RenderTarget(const GlApi& gl, int width, int height, int samples);
+  ~RenderTarget();
+  RenderTarget(const RenderTarget&) = delete;
+  RenderTarget& operator=(const RenderTarget&) = delete;
+
+  void bind();  // draw into the multisampled buffer, viewport = whole target
+  // Resolves the samples and reads the pixels into `out` (resized to width x height).
+  void readPixels(Image& out);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int samples() const { return samples_; }
+
+ private:
+  const GlApi& gl_;
+  int width_, height_, samples_;
+  GLuint msFbo_ = 0, msColor_ = 0, msDepth_ = 0;
+  GLuint resolveFbo_ = 0, resolveColor_ = 0;
+  std::vector<std::uint8_t> rowBuffer_;
+};
+
+}  // namespace rotorsim

@@ -1,0 +1,307 @@
+#include "render/Renderer.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "render/RenderTarget.h"
+#include "render/ShaderProgram.h"
+
+namespace rotorsim {
+
+namespace {
+
+// The font atlas and the ImGui context that draws with it, for one resolution.
+struct TextResources {
+  std::unique_ptr<FontSet> fonts;
+  ImGuiContext* imgui = nullptr;
+  GLuint texture = 0;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  const GlApi& gl;
+  int samples;
+  ShaderProgram plot, field, imgui, surface;
+  GLuint vao = 0, vbo = 0, ibo = 0;
+  GLuint colormapTextures[2] = {0, 0};
+  GLuint fieldTexture = 0;
+  std::map<long, TextResources> text;  // by dpi * 1000
+  std::unique_ptr<RenderTarget> target;
+
+  Impl(const GlApi& g, int s)
+      : gl(g), samples(s),
+        plot(g, "plot.vert.glsl", "plot.frag.glsl"),
+        field(g, "field.vert.glsl", "field.frag.glsl"),
+        imgui(g, "imgui.vert.glsl", "imgui.frag.glsl"),
+        surface(g, "surface.vert.glsl", "surface.frag.glsl") {
+    gl.GenVertexArrays(1, &vao);
+    gl.GenBuffers(1, &vbo);
+    gl.GenBuffers(1, &ibo);
+    for (ColormapName name : {ColormapName::Viridis, ColormapName::CoolWarm}) {
+      const Colormap& map = colormap(name);
+      GLuint& tex = colormapTextures[int(name)];
+      gl.GenTextures(1, &tex);
+      gl.BindTexture(GL_TEXTURE_2D, tex);
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 256, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, map.table.data());
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    gl.GenTextures(1, &fieldTexture);
+  }
+
+  ~Impl() {
+    for (auto& [key, t] : text) {
+      ImGui::DestroyContext(t.imgui);
+      gl.DeleteTextures(1, &t.texture);
+    }
+    gl.DeleteTextures(2, colormapTextures);
+    gl.DeleteTextures(1, &fieldTexture);
+    gl.DeleteBuffers(1, &vbo);
+    gl.DeleteBuffers(1, &ibo);
+    gl.DeleteVertexArrays(1, &vao);
+  }
+
+  TextResources& textFor(double dpi) {
+    const long key = std::lround(dpi * 1000);
+    auto it = text.find(key);
+    if (it != text.end()) return it->second;
+    TextResources t;
+    t.fonts = std::make_unique<FontSet>(dpi);
+    ImFontAtlas& atlas = t.fonts->atlas();
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    atlas.GetTexDataAsRGBA32(&pixels, &w, &h);
+    gl.GenTextures(1, &t.texture);
+    gl.BindTexture(GL_TEXTURE_2D, t.texture);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    atlas.SetTexID(reinterpret_cast<ImTextureID>(std::uintptr_t(t.texture)));
+    t.imgui = ImGui::CreateContext(&atlas);
+    ImGui::SetCurrentContext(t.imgui);
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // no imgui.ini: a figure must not depend on a file
+    io.LogFilename = nullptr;
+    io.BackendRendererName = "rotorsim";
+    io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;  // > 64k vertices per list
+    return text.emplace(key, std::move(t)).first->second;
+  }
+
+  void setViewport(const ShaderProgram& p, const Scene& s) const {
+    gl.Uniform2f(p.uniform("viewportSize"), float(s.width), float(s.height));
+  }
+
+  void drawCanvas(const Canvas& c, const Scene& s) {
+    if (c.vertices.empty()) return;
+    plot.use();
+    setViewport(plot, s);
+    gl.BindVertexArray(vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(c.vertices.size() * sizeof(ColorVertex)), c.vertices.data(),
+                  GL_STREAM_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(ColorVertex), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(ColorVertex),
+                           reinterpret_cast<void*>(offsetof(ColorVertex, r)));
+    gl.DrawArrays(GL_TRIANGLES, 0, GLsizei(c.vertices.size()));
+  }
+
+  void drawField(const FieldLayer& f, const Scene& s) {
+    if (f.columns < 1 || f.rows < 1 || f.values.size() != std::size_t(f.columns) * f.rows)
+      throw std::invalid_argument("FieldLayer: values must be columns x rows");
+    field.use();
+    setViewport(field, s);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, fieldTexture);
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_R32F, f.columns, f.rows, 0, GL_RED, GL_FLOAT, f.values.data());
+    const GLint filter = f.smooth ? GL_LINEAR : GL_NEAREST;
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, f.periodicColumns ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, colormapTextures[int(f.map)]);
+    gl.Uniform1i(field.uniform("field"), 0);
+    gl.Uniform1i(field.uniform("colormap"), 1);
+    gl.Uniform1f(field.uniform("valueMin"), f.valueMin);
+    gl.Uniform1f(field.uniform("valueMax"), f.valueMax);
+    // Two triangles; t = 0 at the bottom edge (row 0), 1 at the top.
+    const float q[] = {f.rect.x0, f.rect.y1, 0, 0, f.rect.x1, f.rect.y1, 1, 0, f.rect.x1, f.rect.y0, 1, 1,
+                       f.rect.x0, f.rect.y1, 0, 0, f.rect.x1, f.rect.y0, 1, 1, f.rect.x0, f.rect.y0, 0, 1};
+    gl.BindVertexArray(vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, sizeof q, q, GL_STREAM_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), reinterpret_cast<void*>(2 * sizeof(float)));
+    gl.DrawArrays(GL_TRIANGLES, 0, 6);
+    gl.ActiveTexture(GL_TEXTURE0);
+  }
+
+  void drawSurface(const SurfaceLayer& m, const Scene& s) {
+    const std::size_t n = m.positions.size() / 3;
+    if (m.normals.size() != 3 * n || m.values.size() != n) throw std::invalid_argument("SurfaceLayer: sizes differ");
+    std::vector<float> interleaved(n * 7);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int c = 0; c < 3; ++c) {
+        interleaved[k * 7 + c] = m.positions[k * 3 + c];
+        interleaved[k * 7 + 3 + c] = m.normals[k * 3 + c];
+      }
+      interleaved[k * 7 + 6] = m.values[k];
+    }
+    // GL's viewport origin is the bottom-left corner.
+    gl.Viewport(GLint(m.viewport.x0), GLint(s.height - m.viewport.y1), GLsizei(m.viewport.width()),
+                GLsizei(m.viewport.height()));
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.Clear(GL_DEPTH_BUFFER_BIT);
+    surface.use();
+    gl.UniformMatrix4fv(surface.uniform("viewProjection"), 1, GL_FALSE, m.viewProjection.data());
+    gl.Uniform3f(surface.uniform("lightDirection"), m.light[0], m.light[1], m.light[2]);
+    gl.Uniform3f(surface.uniform("eyePosition"), m.eye[0], m.eye[1], m.eye[2]);
+    gl.Uniform1f(surface.uniform("valueMin"), m.valueMin);
+    gl.Uniform1f(surface.uniform("valueMax"), m.valueMax);
+    gl.ActiveTexture(GL_TEXTURE1);
+    gl.BindTexture(GL_TEXTURE_2D, colormapTextures[int(m.map)]);
+    gl.Uniform1i(surface.uniform("colormap"), 1);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindVertexArray(vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(interleaved.size() * sizeof(float)), interleaved.data(), GL_STREAM_DRAW);
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(m.indices.size() * sizeof(unsigned)), m.indices.data(),
+                  GL_STREAM_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 7 * sizeof(float), reinterpret_cast<void*>(6 * sizeof(float)));
+    gl.DrawElements(GL_TRIANGLES, GLsizei(m.indices.size()), GL_UNSIGNED_INT, nullptr);
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Viewport(0, 0, s.width, s.height);
+  }
+
+  void drawText(const Scene& s) {
+    if (s.texts.empty()) return;
+    TextResources& t = textFor(s.dpi);
+    ImGui::SetCurrentContext(t.imgui);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(s.width), float(s.height));
+    io.DeltaTime = 1.0f / 60.0f;  // fixed: nothing may depend on wall time
+    ImGui::NewFrame();
+    ImDrawList* list = ImGui::GetBackgroundDrawList();
+    for (const TextItem& item : s.texts) {
+      ImFont* font = t.fonts->font(item.sizePt, item.bold);
+      const float size = t.fonts->pixels(item.sizePt);
+      const ImVec2 box = font->CalcTextSizeA(size, 1e9f, 0.0f, item.text.c_str());
+      // Top-left of the unrotated box, on whole pixels so horizontal text stays crisp.
+      const float left = std::round(item.x - item.alignX * box.x), top = std::round(item.y - item.alignY * box.y);
+      const int first = list->VtxBuffer.Size;
+      const ImU32 col = IM_COL32(item.color.r, item.color.g, item.color.b, item.color.a);
+      list->AddText(font, size, ImVec2(left, top), col, item.text.c_str());
+      if (item.vertical) {
+        // Rotate the glyph quads 90° counter-clockwise about the anchor: (dx, dy) -> (dy, -dx).
+        const float ax = std::round(item.x), ay = std::round(item.y);
+        for (int k = first; k < list->VtxBuffer.Size; ++k) {
+          ImVec2& p = list->VtxBuffer[k].pos;
+          const float dx = p.x - ax, dy = p.y - ay;
+          p = ImVec2(ax + dy, ay - dx);
+        }
+      }
+    }
+    ImGui::Render();
+    renderImGui(ImGui::GetDrawData(), t.texture, s);
+  }
+
+  // The project's own renderer of ImGui's draw lists (ImGui's OpenGL3 backend loads GL
+  // through its own loader, which cannot reach OSMesa's entry points).
+  void renderImGui(const ImDrawData* data, GLuint texture, const Scene& s) {
+    imgui.use();
+    setViewport(imgui, s);
+    gl.Uniform1i(imgui.uniform("fontAtlas"), 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, texture);
+    gl.BindVertexArray(vao);
+    gl.Enable(GL_SCISSOR_TEST);
+    for (int n = 0; n < data->CmdListsCount; ++n) {
+      const ImDrawList* list = data->CmdLists[n];
+      gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+      gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(list->VtxBuffer.Size * sizeof(ImDrawVert)), list->VtxBuffer.Data,
+                    GL_STREAM_DRAW);
+      gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, ibo);
+      gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(list->IdxBuffer.Size * sizeof(ImDrawIdx)),
+                    list->IdxBuffer.Data, GL_STREAM_DRAW);
+      gl.EnableVertexAttribArray(0);
+      gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(ImDrawVert),
+                             reinterpret_cast<void*>(offsetof(ImDrawVert, pos)));
+      gl.EnableVertexAttribArray(1);
+      gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(ImDrawVert),
+                             reinterpret_cast<void*>(offsetof(ImDrawVert, uv)));
+      gl.EnableVertexAttribArray(2);
+      gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(ImDrawVert),
+                             reinterpret_cast<void*>(offsetof(ImDrawVert, col)));
+      for (const ImDrawCmd& cmd : list->CmdBuffer) {
+        if (cmd.UserCallback || cmd.ElemCount == 0) continue;
+        const ImVec4 c = cmd.ClipRect;
+        gl.Scissor(GLint(c.x), GLint(s.height - c.w), GLsizei(c.z - c.x), GLsizei(c.w - c.y));
+        gl.DrawElementsBaseVertex(GL_TRIANGLES, GLsizei(cmd.ElemCount),
+                                  sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
+                                  reinterpret_cast<void*>(cmd.IdxOffset * sizeof(ImDrawIdx)), GLint(cmd.VtxOffset));
+      }
+    }
+    gl.Disable(GL_SCISSOR_TEST);
+  }
+};
+
+Renderer::Renderer(ContextBackend backend, int samples) : context_(createOffscreenContext(backend)) {
+  impl_ = std::make_unique<Impl>(context_->gl(), samples);
+}
+
+Renderer::~Renderer() {
+  context_->makeCurrent();
+  impl_.reset();
+}
+
+int Renderer::samples() const { return impl_->target ? impl_->target->samples() : impl_->samples; }
+
+const FontSet& Renderer::fonts(double dpi) {
+  context_->makeCurrent();
+  return *impl_->textFor(dpi).fonts;
+}
+
+void Renderer::render(const Scene& scene, Image& out) {
+  context_->makeCurrent();
+  Impl& r = *impl_;
+  const GlApi& gl = context_->gl();
+  if (!r.target || r.target->width() != scene.width || r.target->height() != scene.height)
+    r.target = std::make_unique<RenderTarget>(gl, scene.width, scene.height, r.samples);
+  r.target->bind();
+  gl.Disable(GL_DEPTH_TEST);
+  gl.Disable(GL_CULL_FACE);
+  gl.Enable(GL_BLEND);
+  // Colour blends "over"; destination alpha accumulates so an opaque background stays opaque.
+  gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
+                scene.background.a / 255.0f);
+  gl.ClearDepth(1.0);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  r.drawCanvas(scene.underlay, scene);
+  for (const SurfaceLayer& m : scene.surfaces) r.drawSurface(m, scene);
+  for (const FieldLayer& f : scene.fields) r.drawField(f, scene);
+  r.drawCanvas(scene.canvas, scene);
+  r.drawText(scene);
+  r.target->readPixels(out);
+  if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
+}
+
+}  // namespace rotorsim

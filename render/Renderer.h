@@ -1,0 +1,42 @@
+#pragma once
+// Draws Scenes into images with the project's shaders on an off-screen context. One
+// Renderer per render thread (it owns its GL context and makes it current when drawing).
+// Text goes through a Dear ImGui context of its own (imgui.ini off, fixed DeltaTime);
+// ImGui's current-context pointer is process-wide, so two Renderers must not draw text
+// at the same time on different threads.
+#include <map>
+#include <memory>
+
+#include "render/FontSet.h"
+#include "render/Image.h"
+#include "render/OffscreenContext.h"
+#include "render/Scene.h"
+
+namespace rotorsim {
+
+class Renderer {
+ public:
+  explicit Renderer(ContextBackend backend = ContextBackend::Auto, int samples = 4);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Fonts for layout at a resolution (built once per dpi, kept for the Renderer's life).
+  const FontSet& fonts(double dpi);
+  // Draws the scene; `out` is resized. Reuses the framebuffer while the size stays.
+  void render(const Scene& scene, Image& out);
+  Image render(const Scene& scene) {
+    Image out;
+    render(scene, out);
+    return out;
+  }
+  const OffscreenContext& context() const { return *context_; }
+  int samples() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<OffscreenContext> context_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rotorsim

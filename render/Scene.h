@@ -1,0 +1,68 @@
+#pragma once
+// Everything one picture shows, as plain data: figures build a Scene (CPU only, testable
+// without GL) and the Renderer draws it. Layers, bottom to top:
+//   underlay canvas, lit surfaces (depth-tested), colour-mapped fields, canvas, text.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/Canvas.h"
+#include "render/Colormap.h"
+#include "render/Image.h"
+
+namespace rotorsim {
+
+struct PixelRect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [px], y down
+  float width() const { return x1 - x0; }
+  float height() const { return y1 - y0; }
+};
+
+// A scalar field on a regular grid, drawn over `rect` through a colour map.
+struct FieldLayer {
+  PixelRect rect;
+  int columns = 0, rows = 0;   // columns along x, rows along y from the bottom edge up
+  std::vector<float> values;   // row-major: values[row * columns + column]
+  float valueMin = 0, valueMax = 1;  // the colour map's range
+  ColormapName map = ColormapName::Viridis;
+  bool smooth = true;          // bilinear between cell centres, else one colour per cell
+  bool periodicColumns = false;  // interpolate across the left/right edge (phi is periodic)
+};
+
+// A triangle mesh lit by one directional light (shaders/surface.*.glsl).
+struct SurfaceLayer {
+  PixelRect viewport;  // where the 3D view is drawn
+  std::vector<float> positions;  // x, y, z per vertex, world units
+  std::vector<float> normals;    // per vertex
+  std::vector<float> values;     // colour-map value per vertex
+  std::vector<unsigned> indices; // triangles
+  std::array<float, 16> viewProjection{};  // column-major
+  std::array<float, 3> eye{}, light{};     // eye position, unit vector towards the light
+  float valueMin = 0, valueMax = 1;
+  ColormapName map = ColormapName::Viridis;
+};
+
+struct TextItem {
+  float x = 0, y = 0;          // anchor point [px]
+  std::string text;            // UTF-8
+  float sizePt = 9;            // at the scene's dpi
+  float alignX = 0, alignY = 0;  // 0 left/top, 0.5 centre, 1 right/bottom of the text box
+  bool vertical = false;       // rotated 90° counter-clockwise (reads bottom to top)
+  bool bold = false;           // titles only
+  Rgba8 color{0, 0, 0, 255};
+};
+
+struct Scene {
+  int width = 0, height = 0;  // [px]
+  double dpi = 300;           // sets the pixel size of points (text, line widths)
+  Rgba8 background{255, 255, 255, 255};
+  Canvas underlay;
+  std::vector<SurfaceLayer> surfaces;
+  std::vector<FieldLayer> fields;
+  Canvas canvas;
+  std::vector<TextItem> texts;
+
+  float px(float points) const { return float(points * dpi / 72.0); }
+};
+
+}  // namespace rotorsim
