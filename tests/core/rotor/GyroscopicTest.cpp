@@ -1,0 +1,121 @@
+// Forward/backward whirl split of an overhung disk on a (nearly) massless shaft against the
+// closed-form frequency equation of the 4-DOF disk model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/rotor/LinearRotorSystem.h"
+#include "core/rotor/ModalAnalysis.h"
+#include "core/rotor/RotorModel.h"
+
+namespace rotorsim {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// Closed form: a rigid disk (m, Id, Ip) at the free end of an overhang of length b beyond two
+// pinned bearings a apart. The shaft's tip flexibility by the unit-load method with bending
+// and shear (Timoshenko statics):
+//   f11 = b^2 (a+b)/(3EI) + b(a+b)/(a kGA),  f22 = (a+3b)/(3EI) + 1/(a kGA),
+//   f12 = b(2a+3b)/(6EI) + b/(a kGA),         [k] = [f]^-1.
+// For circular whirl at w with spin W the disk equations give (Friswell et al. 2010,
+// Sect. 3.6, overhung rotor; Genta, "Dynamics of Rotating Systems", 2005, Sect. 4.4)
+//   (k11 - m w^2)(k22 - Id w^2 + s Ip W w) - k12^2 = 0,  s = +1 forward, -1 backward.
+struct OverhungDisk {
+  double a = 0.3, b = 0.1, D = 0.012;
+  double m = 1.0, Ip = 0.002, Id = 0.0011;
+  ShaftSection section() const {
+    ShaftSection s;
+    s.outerDiameter = D;
+    return s;
+  }
+  std::array<double, 3> tipStiffness() const {
+    const ShaftSection s = section();
+    const double EI = s.material.youngsModulus * s.areaMoment();
+    const double kGA = s.shearCoefficient() * s.material.shearModulus() * s.area();
+    const double f11 = b * b * (a + b) / (3 * EI) + b * (a + b) / (a * kGA);
+    const double f22 = (a + 3 * b) / (3 * EI) + 1.0 / (a * kGA);
+    const double f12 = b * (2 * a + 3 * b) / (6 * EI) + b / (a * kGA);
+    const double det = f11 * f22 - f12 * f12;
+    return {f22 / det, f11 / det, -f12 / det};
+  }
+  double characteristic(double w, double W, double s) const {
+    const auto k = tipStiffness();
+    return (k[0] - m * w * w) * (k[1] - Id * w * w + s * Ip * W * w) - k[2] * k[2];
+  }
+  // The two positive roots for one whirl direction, by bracketing and bisection.
+  std::vector<double> roots(double W, double s) const {
+    std::vector<double> r;
+    const double dw = 0.5, wMax = 2e5;
+    double w0 = 1e-3, f0 = characteristic(w0, W, s);
+    for (double w1 = w0 + dw; w1 < wMax; w1 *= 1.0005) {
+      const double f1 = characteristic(w1, W, s);
+      if ((f0 < 0) != (f1 < 0)) {
+        double lo = w0, hi = w1;
+        for (int i = 0; i < 200; ++i) {
+          const double mid = 0.5 * (lo + hi);
+          ((characteristic(lo, W, s) < 0) != (characteristic(mid, W, s) < 0) ? hi : lo) = mid;
+        }
+        r.push_back(0.5 * (lo + hi));
+      }
+      w0 = w1;
+      f0 = f1;
+    }
+    return r;
+  }
+};
+
+TEST(Gyroscopic, OverhungDiskWhirlSplitMatchesClosedForm) {
+  const OverhungDisk od;
+  RotorSpec spec;
+  ShaftSegmentSpec seg;
+  seg.length = od.a + od.b;
+  seg.section = od.section();
+  // Nearly massless shaft: its mass (~0.3 g) is 3e-4 of the disk's, which bounds its effect
+  // on the disk modes; the shaft's own modes lie far above.
+  seg.section.material.density = 7.85;
+  spec.segments = {seg};
+  BearingSpec b1, b2;
+  b1.position = 0.0;
+  b2.position = od.a;
+  spec.bearings = {b1, b2};
+  DiskSpec disk;
+  disk.position = od.a + od.b;
+  disk.mass = od.m;
+  disk.polarInertia = od.Ip;
+  disk.diametralInertia = od.Id;
+  spec.disks = {disk};
+  spec.maxElementLength = 0.05;
+  spec.damping.kind = StructuralDampingKind::None;
+  const RotorModel model = buildRotorModel(spec);
+
+  for (double speedHz : {0.0, 50.0, 200.0}) {
+    const double W = 2 * pi * speedHz;
+    const auto modes = dampedModes(linearRotorSystem(model, W), 4);
+    ASSERT_EQ(modes.size(), 4u);
+    const auto fwd = od.roots(W, +1.0), bwd = od.roots(W, -1.0);
+    ASSERT_EQ(fwd.size(), 2u);
+    ASSERT_EQ(bwd.size(), 2u);
+    // Expected, sorted: the two lowest are the first backward and forward (translation-
+    // dominated), then the second backward and forward (tilt).
+    std::vector<std::pair<double, Whirl>> expected = {
+        {bwd[0], Whirl::Backward}, {fwd[0], Whirl::Forward}, {bwd[1], Whirl::Backward}, {fwd[1], Whirl::Forward}};
+    std::sort(expected.begin(), expected.end());
+    for (int i = 0; i < 4; ++i) {
+      const double fExp = expected[i].first / (2 * pi);
+      EXPECT_NEAR(modes[i].frequencyHz / fExp, 1.0, 1e-3) << "speed " << speedHz << " mode " << i;
+      if (speedHz > 0.0) {
+        EXPECT_EQ(modes[i].whirl, expected[i].second) << "speed " << speedHz << " mode " << i;
+        EXPECT_NEAR(std::abs(modes[i].whirlMeasure), 0.5, 1e-6);  // isotropic: circular orbits
+      }
+    }
+    if (speedHz > 0.0) {
+      // The split itself, which the gyroscopic matrix alone produces.
+      EXPECT_GT(fwd[1] - bwd[1], 0.05 * fwd[1]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rotorsim
