@@ -11,10 +11,12 @@
 // depend on positions and velocities as a rotor's equation of motion expects.
 //
 // One unknown u per cell serves the pressure and the cavitated zone alike:
-//   two-phase:        p = u, F = F(p, T) of Eq. 11 (clamped to [0, 1]);
-//   half-Sommerfeld:  p = u, F = 1 (linear), sub-ambient p set to ambient afterwards;
+//   two-phase:        p = p_amb + u, F = F(p, T) of Eq. 11 (clamped to [0, 1]);
+//   half-Sommerfeld:  p = p_amb + u, F = 1 (linear), sub-ambient p set to ambient afterwards;
 //   Elrod (p-theta):  u >= 0: p = p_cav + u, theta = 1;  u < 0: p = p_cav, theta = 1 + u/P,
 //                     a "universal variable" form of the Elrod-Adams complementarity.
+// Internally pressures are gauge (relative to ambient), so that a high ambient pressure
+// does not eat the digits of the pressure differences that drive the flow.
 // Newton-Raphson on the cyclic band system (FilmGrid's folded numbering), warm-started from
 // the last solution.
 #include "core/film/ReynoldsSolver.h"
@@ -43,8 +45,9 @@ struct ReynoldsSolver::Impl {
   // Per column (the gap does not vary along z: no tilt).
   std::vector<double> hCentre, hFace, hDot;
   // Per solver cell.
-  std::vector<double> u, p, F, dpdu, dFdu, Fold, residual, netOutflow, rhs;
-  std::vector<unsigned char> edgeActive;
+  std::vector<double> u, p, F, dpdu, dFdu, Fold, residual, netOutflow, rhs;  // p: gauge [Pa]
+  // Weight of the free-edge outflow per cell, and its derivative d(weight)/du.
+  std::vector<double> edgeWeight, dEdgeWeight;
 
   double uMean = 0.0;        // U_m [m/s]
   double pTransition = 0.0;  // two-phase p_tr at the film temperature [Pa]
@@ -59,7 +62,8 @@ struct ReynoldsSolver::Impl {
     const int n = grid.solverCells();
     for (auto* v : {&hCentre, &hFace, &hDot}) v->assign(grid.columns, 0.0);
     for (auto* v : {&u, &p, &F, &dpdu, &dFdu, &Fold, &residual, &netOutflow, &rhs}) v->assign(n, 0.0);
-    edgeActive.assign(n, 1);
+    edgeWeight.assign(n, 1.0);
+    dEdgeWeight.assign(n, 0.0);
     jacobian.resize(n, grid.halfBandwidth(), grid.halfBandwidth());
     markGrooves(spec, grid, supply);
     const int full = spec.cellsCircumferential * spec.cellsAxial;
@@ -91,7 +95,7 @@ struct ReynoldsSolver::Impl {
     const CavitationModel m = spec.model;
     const double start = (m == CavitationModel::Elrod)
                              ? std::max(0.0, spec.ambientPressure - spec.cavitationPressure)
-                             : std::max(spec.ambientPressure, pTransition);
+                             : std::max(0.0, pTransition - spec.ambientPressure);
     std::fill(u.begin(), u.end(), start);
     std::fill(Fold.begin(), Fold.end(), 1.0);
   }
@@ -124,7 +128,8 @@ struct ReynoldsSolver::Impl {
   }
 
   double heldUnknown(double pressure) const {
-    return spec.model == CavitationModel::Elrod ? pressure - spec.cavitationPressure : pressure;
+    return spec.model == CavitationModel::Elrod ? pressure - spec.cavitationPressure
+                                                : pressure - spec.ambientPressure;
   }
 
   // --- the cavitation model: unknown -> (p, F) ----------------------------------------
@@ -133,14 +138,20 @@ struct ReynoldsSolver::Impl {
     switch (spec.model) {
       case CavitationModel::TwoPhase:
         for (int c = 0; c < n; ++c) {
-          const LubricantFractionValue v = lubricantFraction(spec.twoPhase, u[c], spec.temperature);
+          const LubricantFractionValue v =
+              lubricantFraction(spec.twoPhase, spec.ambientPressure + u[c], spec.temperature);
           p[c] = u[c];
           dpdu[c] = 1.0;
           F[c] = v.fraction;
           dFdu[c] = v.derivative;
           // Free edge (paper, end of Sect. 3): p = p_amb where the edge cell is in the
-          // pressure zone, dp/dz = 0 where it is cavitated.
-          edgeActive[c] = v.fraction >= 1.0;
+          // pressure zone, dp/dz = 0 where it is cavitated. Switched abruptly, the edge
+          // flow would jump by g (p_tr - p_amb) at the transition and Newton would cycle;
+          // the weight ramps it in over the last 0.1 % of F below 1 instead.
+          constexpr double band = 1e-3;
+          const double w = (v.fraction - (1.0 - band)) / band;
+          edgeWeight[c] = std::clamp(w, 0.0, 1.0);
+          dEdgeWeight[c] = (w > 0.0 && w < 1.0) ? v.derivative / band : 0.0;
         }
         break;
       case CavitationModel::HalfSommerfeld:
@@ -151,21 +162,23 @@ struct ReynoldsSolver::Impl {
           dFdu[c] = 0.0;
         }
         break;
-      case CavitationModel::Elrod:
+      case CavitationModel::Elrod: {
+        const double cav = spec.cavitationPressure - spec.ambientPressure;  // gauge
         for (int c = 0; c < n; ++c) {
           if (u[c] >= 0.0) {
-            p[c] = spec.cavitationPressure + u[c];
+            p[c] = cav + u[c];
             dpdu[c] = 1.0;
             F[c] = 1.0;
             dFdu[c] = 0.0;
           } else {
-            p[c] = spec.cavitationPressure;
+            p[c] = cav;
             dpdu[c] = 0.0;
             F[c] = std::max(0.0, 1.0 + u[c] / elrodScale);
             dFdu[c] = 1.0 / elrodScale;  // kept at theta = 0 too, so the row never vanishes
           }
         }
         break;
+      }
       case CavitationModel::ShortBearing:
         break;
     }
@@ -230,9 +243,9 @@ struct ReynoldsSolver::Impl {
       const int edges = g.symmetric ? 1 : 2;
       for (int e = 0; e < edges; ++e) {
         const int P = g.cell(i, e == 0 ? 0 : m - 1);
-        if (!edgeActive[P]) continue;
-        netOutflow[P] += gEdge * (p[P] - spec.ambientPressure);
-        if (withJacobian) addJ(P, P, gEdge * dpdu[P]);
+        if (edgeWeight[P] == 0.0) continue;
+        netOutflow[P] += gEdge * edgeWeight[P] * p[P];
+        if (withJacobian) addJ(P, P, gEdge * (edgeWeight[P] * dpdu[P] + dEdgeWeight[P] * p[P]));
       }
       for (int j = 0; j < m; ++j) {
         const int P = g.cell(i, j);
@@ -261,11 +274,12 @@ struct ReynoldsSolver::Impl {
       return;
     }
     if (spec.model == CavitationModel::TwoPhase) {
-      const double top = pTransition;
+      const double pa = spec.ambientPressure;
+      const double top = pTransition - pa;
       // A cell crossing the transition from the full film is put just below it: beyond,
       // dF/dp differs (alpha_B/p_tr against 0) and the linear step overshoots.
-      if (before >= top && x < top) x = std::max(x, top * (1.0 - 1e-3));
-      if (x <= 0.0) x = 0.1 * std::max(before, 0.0);  // keep p >= 0
+      if (before >= top && x < top) x = std::max(x, top - 1e-3 * pTransition);
+      if (x <= -pa) x = -pa + 0.1 * std::max(before + pa, 0.0);  // keep p >= 0 (absolute)
     } else if (spec.model == CavitationModel::Elrod) {
       if (x < -elrodScale) x = -elrodScale;  // theta >= 0
     }
@@ -311,7 +325,7 @@ struct ReynoldsSolver::Impl {
     double fx = 0, fy = 0, torqueIn = 0, torqueOut = 0, side = 0, groove = 0, hole = 0, storage = 0;
     double pMax = -std::numeric_limits<double>::infinity(), fMin = 1.0;
     const double du = 2.0 * uMeanRelativeHalf;  // u_outer - u_inner
-    auto reported = [&](int c) { return halfSommerfeld ? std::max(p[c], pa) : p[c]; };
+    auto reported = [&](int c) { return pa + (halfSommerfeld ? std::max(p[c], 0.0) : p[c]); };
     for (int i = 0; i < N; ++i) {
       const int iE = (i + 1) % N, iW = (i + N - 1) % N;
       const double h = hCentre[i];
@@ -339,7 +353,7 @@ struct ReynoldsSolver::Impl {
       const int edges = g.symmetric ? 1 : 2;
       for (int e = 0; e < edges; ++e) {
         const int c = g.cell(i, e == 0 ? 0 : m - 1);
-        if (edgeActive[c]) side += gEdge * (p[c] - pa);
+        side += gEdge * edgeWeight[c] * p[c];
       }
     }
     result.forceOnInner = {mirror * fx, mirror * fy};
