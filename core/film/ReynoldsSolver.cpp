@@ -48,6 +48,7 @@ struct ReynoldsSolver::Impl {
   std::vector<double> u, p, F, dpdu, dFdu, Fold, residual, netOutflow, rhs;  // p: gauge [Pa]
   // Weight of the free-edge outflow per cell, and its derivative d(weight)/du.
   std::vector<double> edgeWeight, dEdgeWeight;
+  std::vector<int> rowOf;  // band-matrix row of each solver cell (folded numbering)
 
   double uMean = 0.0;        // U_m [m/s]
   double pTransition = 0.0;  // two-phase p_tr at the film temperature [Pa]
@@ -62,6 +63,9 @@ struct ReynoldsSolver::Impl {
     const int n = grid.solverCells();
     for (auto* v : {&hCentre, &hFace, &hDot}) v->assign(grid.columns, 0.0);
     for (auto* v : {&u, &p, &F, &dpdu, &dFdu, &Fold, &residual, &netOutflow, &rhs}) v->assign(n, 0.0);
+    rowOf.resize(n);
+    for (int i = 0; i < grid.columns; ++i)
+      for (int j = 0; j < grid.solvedAxial; ++j) rowOf[grid.cell(i, j)] = grid.row(i, j);
     edgeWeight.assign(n, 1.0);
     dEdgeWeight.assign(n, 0.0);
     jacobian.resize(n, grid.halfBandwidth(), grid.halfBandwidth());
@@ -196,8 +200,7 @@ struct ReynoldsSolver::Impl {
     auto held = [&](int c) { return supply.kind[c] != SupplyKind::None; };
     auto addJ = [&](int rowCell, int colCell, double v) {
       if (held(rowCell)) return;
-      const int ri = rowCell / m, rj = rowCell % m, ci = colCell / m, cj = colCell % m;
-      jacobian.at(g.row(ri, rj), g.row(ci, cj)) += v;
+      jacobian.at(rowOf[rowCell], rowOf[colCell]) += v;
     };
     const double Um = uMean;
     // Circumferential faces (periodic): Poiseuille + upwind Couette.
@@ -257,7 +260,7 @@ struct ReynoldsSolver::Impl {
     for (int c = 0; c < g.solverCells(); ++c) {
       if (held(c)) {
         residual[c] = conductanceRef * (u[c] - heldUnknown(supply.pressure[c]));
-        if (withJacobian) jacobian.at(g.row(c / m, c % m), g.row(c / m, c % m)) = conductanceRef;
+        if (withJacobian) jacobian.at(rowOf[c], rowOf[c]) = conductanceRef;
       } else {
         residual[c] = netOutflow[c];
       }
@@ -287,7 +290,6 @@ struct ReynoldsSolver::Impl {
 
   bool newton(double invDt, double tolerance, int maxIterations) {
     const int n = grid.solverCells();
-    const int m = grid.solvedAxial;
     result.converged = false;
     for (int it = 0; it <= maxIterations; ++it) {
       mapCells();
@@ -300,12 +302,12 @@ struct ReynoldsSolver::Impl {
       }
       if (it == maxIterations) break;
       if (!jacobian.factorize()) return false;
-      for (int c = 0; c < n; ++c) rhs[grid.row(c / m, c % m)] = -residual[c];
+      for (int c = 0; c < n; ++c) rhs[rowOf[c]] = -residual[c];
       jacobian.solve(rhs.data());
       for (int c = 0; c < n; ++c) {
         if (supply.kind[c] != SupplyKind::None) continue;
         const double before = u[c];
-        u[c] += rhs[grid.row(c / m, c % m)];
+        u[c] += rhs[rowOf[c]];
         safeguard(c, before);
       }
     }

@@ -1,0 +1,95 @@
+// Film solver speed: one warm transient step of a journal on a whirl orbit (the periodic
+// state is reached before timing starts) and a cold stationary solve, for grids 32x8,
+// 64x16, 128x32 and each model. The paper's inner film (Table 3) at eps = 0.6, dt = 2 µs.
+//   build/bin/bench_film --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/film/ReynoldsSolver.h"
+
+namespace {
+using namespace rotorsim;
+
+FilmSpec innerFilm(CavitationModel model, int nphi, int nz) {
+  FilmSpec s;
+  s.radius = 3.75e-3;
+  s.length = 5e-3;
+  s.clearance = 8.5e-6;
+  s.viscosity = 0.0107;
+  s.temperature = 353.15;
+  s.model = model;
+  s.cellsCircumferential = nphi;
+  s.cellsAxial = nz;
+  SupplyHoles h;
+  h.count = 6;
+  h.diameter = 1.5e-3;
+  h.pressure = s.ambientPressure + 2e5;
+  s.supply.holes.push_back(h);
+  return s;
+}
+
+struct Whirl {
+  double eps = 0.6, c = 8.5e-6, omega = 2 * std::numbers::pi * 700;
+  FilmKinematics at(double t) const {
+    FilmKinematics k;
+    k.innerPosition = {eps * c * std::cos(omega * t), eps * c * std::sin(omega * t)};
+    k.innerVelocity = {-eps * c * omega * std::sin(omega * t), eps * c * omega * std::cos(omega * t)};
+    k.innerSpin = 2 * std::numbers::pi * 1500;
+    k.outerSpin = 2 * std::numbers::pi * 450;
+    k.outerAngle = k.outerSpin * t;
+    return k;
+  }
+};
+
+void BM_WarmStep(benchmark::State& state, CavitationModel model) {
+  ReynoldsSolver solver(innerFilm(model, state.range(0), state.range(1)));
+  const Whirl w;
+  const double dt = 2e-6;
+  double t = 0.0;
+  solver.solveStationary(w.at(0.0));
+  // Two whirl periods first: without that the film is still draining or filling.
+  for (; t < 2.0 / 700.0; t += dt) {
+    solver.step(w.at(t), dt);
+    solver.acceptStep();
+  }
+  long iterations = 0, steps = 0;
+  for (auto _ : state) {
+    t += dt;
+    const FilmResult& r = solver.step(w.at(t), dt);
+    solver.acceptStep();
+    iterations += r.newtonIterations;
+    ++steps;
+    benchmark::DoNotOptimize(r.forceOnInner);
+  }
+  state.counters["newton_per_step"] = static_cast<double>(iterations) / steps;
+}
+
+void BM_ColdStationary(benchmark::State& state, CavitationModel model) {
+  const Whirl w;
+  long iterations = 0, solves = 0;
+  ReynoldsSolver solver(innerFilm(model, state.range(0), state.range(1)));
+  for (auto _ : state) {
+    solver.resetToFlooded();
+    const FilmResult& r = solver.solveStationary(w.at(0.0));
+    iterations += r.newtonIterations;
+    ++solves;
+    benchmark::DoNotOptimize(r.forceOnInner);
+  }
+  state.counters["newton_per_solve"] = static_cast<double>(iterations) / solves;
+}
+
+#define FILM_GRIDS ->Args({32, 8})->Args({64, 16})->Args({128, 32})->Unit(benchmark::kMicrosecond)
+BENCHMARK_CAPTURE(BM_WarmStep, two_phase, CavitationModel::TwoPhase) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_WarmStep, elrod, CavitationModel::Elrod) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_WarmStep, half_sommerfeld, CavitationModel::HalfSommerfeld) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_WarmStep, short_bearing, CavitationModel::ShortBearing) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_ColdStationary, two_phase, CavitationModel::TwoPhase) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_ColdStationary, elrod, CavitationModel::Elrod) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_ColdStationary, half_sommerfeld, CavitationModel::HalfSommerfeld) FILM_GRIDS;
+BENCHMARK_CAPTURE(BM_ColdStationary, short_bearing, CavitationModel::ShortBearing) FILM_GRIDS;
+
+}  // namespace
+
+BENCHMARK_MAIN();
