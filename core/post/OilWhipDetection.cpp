@@ -81,24 +81,48 @@ OilWhipAnalysis detectOilWhip(const Waterfall& w, const OilWhipParams& p,
                                        : pk.frequency / (0.5 * (f + ring[s]));
   }
 
-  // Runs of active slices -> ranges (as slice index pairs), merged across short gaps.
+  // Active slices -> runs. A run continues across gaps up to mergeGap of rotor speed and
+  // while the sub-synchronous frequency moves by at most frequencyJump bins from one active
+  // slice to the next; a larger jump is the next mode locking in (a new branch).
+  const double jump = p.frequencyJumpBins * df;
   struct Run {
     std::size_t first, last;
+    std::vector<std::size_t> slices;
   };
   std::vector<Run> runs;
   for (std::size_t s = 0; s < ns; ++s) {
     if (!r.active[s]) continue;
-    if (!runs.empty() && (runs.back().last + 1 == s ||
-                          std::abs(w.sliceSpeed[s] - w.sliceSpeed[runs.back().last]) <= p.mergeGap))
-      runs.back().last = s;
-    else
-      runs.push_back({s, s});
+    if (!runs.empty()) {
+      Run& b = runs.back();
+      const bool close = std::abs(w.sliceSpeed[s] - w.sliceSpeed[b.last]) <= p.mergeGap;
+      const bool same = std::abs(points[s].frequency - points[b.last].frequency) <= jump;
+      if (close && same) {
+        b.last = s;
+        b.slices.push_back(s);
+        continue;
+      }
+    }
+    runs.push_back({s, s, {s}});
   }
-  for (const Run& run : runs) {
+  // Runs shorter than minSlices are flicker; drop them, then rejoin neighbours that a
+  // dropped flicker had split (close in speed and in frequency).
+  std::vector<Run> kept;
+  for (Run& run : runs) {
+    if (static_cast<int>(run.slices.size()) < p.minSlices) continue;
+    if (!kept.empty()) {
+      Run& b = kept.back();
+      if (std::abs(w.sliceSpeed[run.first] - w.sliceSpeed[b.last]) <= p.mergeGap &&
+          std::abs(points[run.first].frequency - points[b.last].frequency) <= jump) {
+        b.last = run.last;
+        b.slices.insert(b.slices.end(), run.slices.begin(), run.slices.end());
+        continue;
+      }
+    }
+    kept.push_back(std::move(run));
+  }
+  for (const Run& run : kept) {
     WhipRange range;
-    for (std::size_t s = run.first; s <= run.last; ++s)
-      if (r.active[s]) range.points.push_back(points[s]);
-    if (static_cast<int>(range.points.size()) < p.minSlices) continue;
+    for (std::size_t s : run.slices) range.points.push_back(points[s]);
     range.from = w.sliceSpeed[run.first];
     range.to = w.sliceSpeed[run.last];
     double sumF = 0.0, sumR = 0.0;

@@ -16,10 +16,16 @@
 //     threshold decides.
 //   mergeGap 50 Hz of rotor speed: gaps shorter than that (under 2 % of the 333-3000 Hz
 //     run-up; the paper quotes ranges to ~5-10 Hz) split no branch.
+//   frequencyJump 3 bins: between consecutive active slices a branch's frequency moves
+//     smoothly (a whip locked to a natural frequency, or a whirl at a fixed ratio moves by
+//     ratio x one hop's speed change, ~2 Hz here); a jump of more than 3 bins (beyond a Hann
+//     main lobe's half-width of 2) is the next mode taking over: a new branch, even with no
+//     gap (the paper's 3rd oil whip follows the 2nd at the bearing plane, Fig. 11).
 //   minSlices 4: with 75 % overlap, four slices span one window length; a component seen in
 //     fewer slices lasted less than a window and is no sustained branch.
-// A slice is active when its largest in-band peak passes both thresholds. Consecutive
-// active slices form a range, ranges closer than mergeGap merge, short ones drop. The
+// A slice is active when its largest in-band peak passes both thresholds. Active slices
+// closer than mergeGap (and without a frequency jump) form a range; ranges with fewer than
+// minSlices active slices drop, and neighbours they had split rejoin. The
 // range limits are the speeds of the first and last active slice (resolution: one window's
 // speed change plus one hop).
 // Synchronous resonance: the rotor speed where the 1X amplitude (peak within +-2 bins of
@@ -39,6 +45,7 @@ struct OilWhipParams {
   double absoluteThreshold = 0.5;  // [um]
   double relativeThreshold = 10.0; // x median amplitude of the slice
   double mergeGap = 50.0;          // [Hz] rotor speed
+  double frequencyJumpBins = 3.0;
   int minSlices = 4;
   double synchronousSearchBins = 2.0;
 };

@@ -95,6 +95,7 @@ nlohmann::json analysisJson(const RunUpAnalysis& a) {
                      {"absolute_um", wp.absoluteThreshold},
                      {"relative_to_median", wp.relativeThreshold},
                      {"merge_gap_Hz", wp.mergeGap},
+                     {"frequency_jump_bins", wp.frequencyJumpBins},
                      {"min_slices", wp.minSlices},
                      {"spectrum", a.params.detectOnFullSpectrum ? "full (forward)" : "x"}};
   json sensors = json::object();

@@ -6,6 +6,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "core/InputError.h"
 #include "core/post/FftPlan.h"
 
 namespace rotorsim {
@@ -89,7 +92,10 @@ WaterfallWindow chooseWaterfallWindow(std::span<const double> speed, double fs,
   w.length = static_cast<std::size_t>(std::floor(T * fs));
   if (w.length < 8) w.length = 8;
   if (w.length > speed.size())
-    throw std::invalid_argument("waterfall: signal shorter than one window");
+    throw InputError(fmt::format("waterfall: the record holds {:.4g} s of samples, one analysis "
+                                 "window ({} rule) needs {:.4g} s: run longer or set a fixed window",
+                                 static_cast<double>(speed.size()) / fs, w.rule,
+                                 static_cast<double>(w.length) / fs));
   w.hop = std::max<std::size_t>(1, static_cast<std::size_t>(
                                        std::lround(static_cast<double>(w.length) * (1.0 - p.overlap))));
   w.duration = static_cast<double>(w.length) / fs;

@@ -64,8 +64,9 @@ struct Waterfall {
   const double* slice(std::size_t s) const { return amplitude.data() + s * bins(); }
 };
 
-// Window for a run-up sampled at fs with rotor speed per sample [Hz]. std::invalid_argument
-// if the signal is shorter than one window.
+// Window for a run-up sampled at fs with rotor speed per sample [Hz]. A record shorter than
+// one window is an InputError (a run too short to analyse); a non-positive sample rate or
+// rotor speed is std::invalid_argument.
 WaterfallWindow chooseWaterfallWindow(std::span<const double> rotorSpeedHz, double sampleRate,
                                       const WaterfallParams& params = {});
 

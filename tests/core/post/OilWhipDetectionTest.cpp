@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "core/InputError.h"
 #include "core/post/OilWhipDetection.h"
 #include "core/post/Waterfall.h"
 
@@ -163,6 +164,29 @@ TEST(OilWhipDetection, SmallGapsMergeLargeGapsSplit) {
     EXPECT_NEAR(a.ranges[0].to, 1200.0, w.window.speedChangePerWindow);
     EXPECT_NEAR(a.ranges[1].from, 1320.0, w.window.speedChangePerWindow);
   }
+}
+
+TEST(OilWhipDetection, FrequencyJumpStartsANewBranch) {
+  // A 600 Hz whip up to 2368 Hz followed at once by a 900 Hz whip (the next mode, as the
+  // paper's 3rd oil whip at the bearing plane, Fig. 11): two branches, split within a window.
+  const RunUp ru = makeRunUp({{1329.0, 2368.0, 4.0, 600.0}, {2368.0, 2900.0, 3.0, 900.0}}, 0.05);
+  const Waterfall w = computeWaterfall(ru.x, ru.speed, ru.fs);
+  const double window = w.window.speedChangePerWindow, bin = w.window.binWidth;
+  const OilWhipAnalysis a = detectOilWhip(w);
+  ASSERT_EQ(a.ranges.size(), 2u);
+  EXPECT_NEAR(a.ranges[0].from, 1329.0, window);
+  EXPECT_NEAR(a.ranges[0].to, 2368.0, window);
+  EXPECT_NEAR(a.ranges[0].meanFrequency, 600.0, bin);
+  EXPECT_NEAR(a.ranges[1].from, 2368.0, window);
+  EXPECT_NEAR(a.ranges[1].to, 2900.0, window);
+  EXPECT_NEAR(a.ranges[1].meanFrequency, 900.0, bin);
+}
+
+TEST(OilWhipDetection, RecordShorterThanOneWindowIsAnInputError) {
+  // 10 ms of the paper's ramp; the rule needs a 31 ms window.
+  std::vector<double> f(100), x(100, 0.0);
+  for (std::size_t k = 0; k < f.size(); ++k) f[k] = 333.0 + 533.4 * k / 10000.0;
+  EXPECT_THROW(computeWaterfall(x, f, 10000.0), InputError);
 }
 
 }  // namespace
