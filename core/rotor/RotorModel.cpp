@@ -194,6 +194,7 @@ RotorModel buildRotorModel(const RotorSpec& spec) {
 
   RotorModel model;
   model.name = spec.name;
+  model.gravity = spec.gravity;
   for (size_t i = 0; i + 1 < key.size(); ++i) {
     const int parts = std::max(1, static_cast<int>(std::ceil((key[i + 1] - key[i]) / spec.maxElementLength - 1e-9)));
     for (int p = 0; p < parts; ++p) model.nodePositions.push_back(key[i] + (key[i + 1] - key[i]) * p / parts);
@@ -336,6 +337,7 @@ RotorModel buildJeffcottModel(const JeffcottSpec& spec) {
   if (!(spec.shaftStiffness > 0.0)) throw InputError("jeffcott: shaft stiffness must be > 0 [N/m]");
   RotorModel model;
   model.name = spec.name;
+  model.gravity = spec.gravity;
   model.lumped = true;
   model.nodePositions = {0.0, spec.span / 2, spec.span};
   FullSystem s;

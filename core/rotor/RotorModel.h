@@ -69,6 +69,7 @@ struct RotorModel {
   std::vector<RotorSensorStation> sensors;
   std::vector<RotorDiskStation> disks;
   std::vector<RotorUnbalance> unbalances;
+  double gravity = 9.81;      // along -y [m/s^2]
   double totalMass = 0.0;     // shaft + disks [kg]
   double polarInertia = 0.0;  // about the spin axis [kg m^2]
   double rayleighAlpha = 0.0, rayleighBeta = 0.0;  // when Rayleigh damping is used

@@ -1,0 +1,41 @@
+#pragma once
+// Linearised stiffness and damping of a plain or floating-ring bearing station at one spin
+// speed, from the film solver (core/film) perturbed about the static equilibrium:
+//   K_ij = -dF_i/de_j,  C_ij = -dF_i/de'_j   (central differences),
+// with F the film force on the inner body and e = inner - outer centre. For a floating ring
+// the equilibrium has five unknowns: journal-in-ring and ring-in-housing eccentricities
+// (the inner film carries the journal's static load, the outer film that load plus the
+// ring's weight) and the ring speed, from the torque balance of the ring
+// (paper Sect. 2: the inner film drives the ring, the outer film brakes it).
+#include "core/film/FilmSpec.h"
+#include "core/rotor/LinearRotorSystem.h"
+
+namespace rotorsim {
+
+struct FilmLinearisationOptions {
+  CavitationModel model = CavitationModel::HalfSommerfeld;
+  int cellsCircumferential = 64, cellsAxial = 16;
+  // Film temperatures [K]; <= 0: the station's supply temperature.
+  double innerTemperature = 0.0, outerTemperature = 0.0;
+  double positionStep = 1e-3;  // perturbation of e, as a fraction of the film's clearance
+  double velocityStep = 1e-3;  // perturbation of e', as a fraction of clearance * Omega
+};
+
+// The films of a station as FilmSpecs (geometry, oil viscosity at temperature, supply).
+FilmSpec innerFilmSpec(const RotorBearingStation& st, const FilmLinearisationOptions& o);
+FilmSpec outerFilmSpec(const RotorBearingStation& st, const FilmLinearisationOptions& o);
+
+// Ring mass and polar inertia of a floating ring from its geometry [kg], [kg m^2].
+double ringMass(const RotorBearingStation& st);
+double ringPolarInertia(const RotorBearingStation& st);
+
+// Coefficients of station `index` of `model` at spin speed Omega [rad/s] (> 0).
+// Throws InputError if no equilibrium is found (e.g. the load exceeds the film's capacity).
+FilmBearingCoefficients linearisedFilmCoefficients(const RotorModel& model, int index, double speed,
+                                                   const FilmLinearisationOptions& options = {});
+
+// All plain and floating-ring stations of `model` at Omega.
+std::vector<FilmBearingCoefficients> linearisedFilmCoefficients(const RotorModel& model, double speed,
+                                                                const FilmLinearisationOptions& options = {});
+
+}  // namespace rotorsim

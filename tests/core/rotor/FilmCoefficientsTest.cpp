@@ -1,0 +1,126 @@
+// Linearised plain-bearing coefficients from the film solver (short-bearing model) against
+// the closed-form short-bearing (Ocvirk, pi-film) forces, and the floating ring's speed
+// against the Petroff torque balance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/film/ReynoldsSolver.h"
+#include "core/oil/OilProperties.h"
+#include "core/rotor/FilmBearingLinearisation.h"
+
+namespace rotorsim {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// Dynamic short-bearing force on the journal, pi film (half-Sommerfeld), in the frame of the
+// line of centres (r along e, t = z x r): Ocvirk & DuBois, NACA TN 2808 (1952); in this form
+// e.g. D. Childs, "Turbomachinery Rotordynamics" (1993), Eq. 3.49, and J. Vance,
+// "Rotordynamics of Turbomachinery" (1988), Sect. 6:
+//   F_r = -(mu R L^3 / 2c^2) [ 2 eps^2 (w - 2 psi') / (1-eps^2)^2 + pi (1+2eps^2) eps' / (1-eps^2)^(5/2) ]
+//   F_t =  (mu R L^3 / 2c^2) [ pi eps (w - 2 psi') / (2 (1-eps^2)^(3/2)) + 4 eps eps' / (1-eps^2)^2 ]
+// (the steady parts are ORACLES.md's W_r, W_t).
+struct ShortBearing {
+  double mu, R, L, c, w;
+  Eigen::Vector2d force(const Eigen::Vector2d& e, const Eigen::Vector2d& v) const {
+    const double em = e.norm(), eps = em / c;
+    const Eigen::Vector2d er = e / em, et(-er.y(), er.x());
+    const double epsDot = v.dot(er) / c, psiDot = v.dot(et) / em;
+    const double s = 1.0 - eps * eps, k = mu * R * L * L * L / (2.0 * c * c), ws = w - 2.0 * psiDot;
+    const double Fr = -k * (2.0 * eps * eps * ws / (s * s) + pi * (1.0 + 2.0 * eps * eps) * epsDot / std::pow(s, 2.5));
+    const double Ft = k * (pi * eps * ws / (2.0 * std::pow(s, 1.5)) + 4.0 * eps * epsDot / (s * s));
+    return Fr * er + Ft * et;
+  }
+};
+
+RotorModel plainBearingModel(double load) {
+  RotorModel m;
+  m.gravity = 9.81;
+  RotorBearingStation st;
+  st.name = "test";
+  st.type = SupportType::Plain;
+  st.journalDiameter = 0.04;
+  st.film.innerClearance = 50e-6;
+  st.film.innerLength = 0.01;
+  st.film.supplyTemperature = 330.0;
+  st.film.holeCount = 0;
+  st.staticForceY = load;  // the support pushes the journal up; the film carries `load` down
+  m.bearings = {st};
+  return m;
+}
+
+TEST(FilmCoefficients, PlainShortBearingMatchesOcvirkClosedForm) {
+  for (double load : {100.0, 600.0}) {
+    const RotorModel m = plainBearingModel(load);
+    const RotorBearingStation& st = m.bearings[0];
+    FilmLinearisationOptions o;
+    o.model = CavitationModel::ShortBearing;
+    // The solver integrates the closed-form column loads on N cells, error O(N^-2); at
+    // eps = 0.84 the damping is 5.5e-3 off with 512 cells and < 1e-3 with 2048.
+    o.cellsCircumferential = 2048;
+    o.cellsAxial = 4;
+    const double w = 2 * pi * 50.0;
+    const FilmBearingCoefficients fc = linearisedFilmCoefficients(m, 0, w, o);
+    const ShortBearing sb{OilModel(st.film.oil).dynamicViscosity(330.0), 0.02, 0.01, 50e-6, w};
+    const Eigen::Vector2d e(fc.innerEccentricityX, fc.innerEccentricityY);
+    // The equilibrium itself: closed-form force balances the load.
+    const Eigen::Vector2d F0 = sb.force(e, Eigen::Vector2d::Zero());
+    EXPECT_NEAR(F0.x() / load, 0.0, 2e-3);
+    EXPECT_NEAR(F0.y() / load, 1.0, 2e-3);
+    // Attitude: tan(phi) = pi sqrt(1-eps^2) / (4 eps) (ORACLES.md, Ocvirk).
+    const double eps = e.norm() / 50e-6;
+    const double attitude = std::atan2(e.x(), -e.y());  // from the load (-y) towards the spin
+    EXPECT_NEAR(attitude, std::atan(pi * std::sqrt(1 - eps * eps) / (4 * eps)), 2e-3);
+    // Coefficients of the closed form by central differences about e.
+    Eigen::Matrix2d K, C;
+    const double h = 1e-6 * 50e-6, hv = h * w;
+    for (int j = 0; j < 2; ++j) {
+      Eigen::Vector2d d = Eigen::Vector2d::Zero();
+      d(j) = h;
+      K.col(j) = -(sb.force(e + d, Eigen::Vector2d::Zero()) - sb.force(e - d, Eigen::Vector2d::Zero())) / (2 * h);
+      d(j) = hv;
+      C.col(j) = -(sb.force(e, d) - sb.force(e, -d)) / (2 * hv);
+    }
+    EXPECT_LT((fc.innerStiffness - K).norm() / K.norm(), 5e-3) << "eps " << eps << "\n" << fc.innerStiffness << "\nvs\n" << K;
+    EXPECT_LT((fc.innerDamping - C).norm() / C.norm(), 5e-3) << "eps " << eps << "\n" << fc.innerDamping << "\nvs\n" << C;
+    // The pi-film damping matrix is symmetric (Lund; Childs 1993, Sect. 3.6).
+    EXPECT_NEAR(fc.innerDamping(0, 1) / C.norm(), fc.innerDamping(1, 0) / C.norm(), 5e-3);
+  }
+}
+
+TEST(FilmCoefficients, FloatingRingSpeedNearPetroffAtLightLoad) {
+  // A floating ring under a very light load runs nearly concentric: its speed then follows
+  // the Petroff torque balance (ORACLES.md): w_R/W = 1 / (1 + (mu_o R_o^3 L_o c_i)/(mu_i R_i^3 L_i c_o)).
+  RotorModel m;
+  m.gravity = 0.0;
+  m.totalMass = 1.0;
+  RotorBearingStation st;
+  st.name = "ring";
+  st.type = SupportType::FloatingRing;
+  st.journalDiameter = 7.5e-3;
+  st.film.innerClearance = 8.5e-6;
+  st.film.innerLength = 5e-3;
+  st.film.outerClearance = 30e-6;
+  st.film.outerLength = 8e-3;
+  st.film.ringOuterDiameter = 12.93e-3;
+  st.film.ringWidth = 8e-3;
+  st.film.holeCount = 0;
+  st.staticForceY = 0.01;  // [N]
+  m.bearings = {st};
+  FilmLinearisationOptions o;
+  o.model = CavitationModel::ShortBearing;
+  o.cellsCircumferential = 256;
+  o.cellsAxial = 4;
+  const double W = 2 * pi * 1000.0;
+  const FilmBearingCoefficients fc = linearisedFilmCoefficients(m, 0, W, o);
+  const double Ri = 3.75e-3, Ro = 12.93e-3 / 2;
+  const double petroff = 1.0 / (1.0 + (std::pow(Ro, 3) * 8e-3 * 8.5e-6) / (std::pow(Ri, 3) * 5e-3 * 30e-6));
+  EXPECT_NEAR(fc.ringSpeed / W, petroff, 0.01 * petroff);
+  EXPECT_GT(fc.ringMass, 5.0e-3);  // MODEL.md section 2: ~5.5 g
+  EXPECT_LT(fc.ringMass, 6.0e-3);
+}
+
+}  // namespace
+}  // namespace rotorsim
