@@ -25,8 +25,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // CLI11 prints its own message; usage errors are bad input: exit code 2.
-    app.exit(e);
+    // Usage errors are bad input: one line, exit code 2 (see --help for the options).
+    std::fprintf(stderr, "rotorsim: error: %s (see --help)\n", e.what());
     return 2;
   }
   try {
