@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -199,6 +200,9 @@ struct Renderer::Impl {
     io.DeltaTime = 1.0f / 60.0f;  // fixed: nothing may depend on wall time
     ImGui::NewFrame();
     ImDrawList* list = ImGui::GetBackgroundDrawList();
+    // ImGui culls glyphs outside the clip rectangle before we rotate them: a vertical label
+    // laid out horizontally may reach past the image edge, so clip only after rotation.
+    list->PushClipRect(ImVec2(-1e5f, -1e5f), ImVec2(1e5f, 1e5f), false);
     for (const TextItem& item : s.texts) {
       ImFont* font = t.fonts->font(item.sizePt, item.bold);
       const float size = t.fonts->pixels(item.sizePt);
@@ -218,6 +222,7 @@ struct Renderer::Impl {
         }
       }
     }
+    list->PopClipRect();
     ImGui::Render();
     renderImGui(ImGui::GetDrawData(), t.texture, s);
   }
@@ -251,8 +256,10 @@ struct Renderer::Impl {
                              reinterpret_cast<void*>(offsetof(ImDrawVert, col)));
       for (const ImDrawCmd& cmd : list->CmdBuffer) {
         if (cmd.UserCallback || cmd.ElemCount == 0) continue;
-        const ImVec4 c = cmd.ClipRect;
-        gl.Scissor(GLint(c.x), GLint(s.height - c.w), GLsizei(c.z - c.x), GLsizei(c.w - c.y));
+        const float x0 = std::max(cmd.ClipRect.x, 0.0f), y0 = std::max(cmd.ClipRect.y, 0.0f);
+        const float x1 = std::min(cmd.ClipRect.z, float(s.width)), y1 = std::min(cmd.ClipRect.w, float(s.height));
+        if (x1 <= x0 || y1 <= y0) continue;
+        gl.Scissor(GLint(x0), GLint(s.height - y1), GLsizei(x1 - x0), GLsizei(y1 - y0));
         gl.DrawElementsBaseVertex(GL_TRIANGLES, GLsizei(cmd.ElemCount),
                                   sizeof(ImDrawIdx) == 2 ? GL_UNSIGNED_SHORT : GL_UNSIGNED_INT,
                                   reinterpret_cast<void*>(cmd.IdxOffset * sizeof(ImDrawIdx)), GLint(cmd.VtxOffset));

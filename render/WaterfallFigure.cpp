@@ -1,0 +1,155 @@
+#include <algorithm>
+#include <cmath>
+
+#include "render/PlotFigures.h"
+#include "render/ThreeDFigures.h"
+
+namespace rotorsim {
+
+void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const SpectrumMap& d,
+                   const std::string& title) {
+  checkSpectrum(d);
+  const PlotStyle style;
+  const std::size_t nS = d.speed.size(), nF = d.frequency.size();
+  const double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
+  const double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
+  const double fMin = std::max(0.0, d.frequency.front());
+  const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
+  auto amp = [&](std::size_t s, std::size_t b) {
+    const double a = d.amplitude[s * nF + b];
+    return d.logAmplitude ? std::log10(std::max(a, 1e-12)) : a;
+  };
+  double aLo = d.logAmplitude ? 1e300 : 0.0, aHi = -1e300;
+  for (std::size_t s = 0; s < nS; ++s)
+    for (std::size_t b = 0; b < nF; ++b) {
+      aHi = std::max(aHi, amp(s, b));
+      if (d.logAmplitude) aLo = std::min(aLo, amp(s, b));
+    }
+  if (d.amplitudeMax > 0) aHi = d.logAmplitude ? std::log10(d.amplitudeMax) : d.amplitudeMax;
+  if (!(aHi > aLo)) aHi = aLo + 1;
+  const Ticks ft = tightTicks(fMin, fMax, 6), st = tightTicks(sMin, sMax, 5), at = tightTicks(aLo, aLo + 1.05 * (aHi - aLo), 4);
+
+  // Front plane (the lowest speed): frequency along x, amplitude up; the depth axis (speed)
+  // goes up and to the right at 35° with a length of 0.75 x the front height.
+  AxisMargins m = axisMargins(fonts, at, !title.empty(), style);
+  const float depthLabelW = fonts.measure("0000", style.tickPt).width + fonts.measure("Ag", style.labelPt).height +
+                            scene.px(4 * style.padPt);
+  const float x0 = outer.x0 + m.left, x1 = outer.x1 - m.right - depthLabelW;
+  const float yBottom = outer.y1 - m.bottom, yTop = outer.y0 + m.top;
+  const float totalH = yBottom - yTop;
+  const float depthDy = 0.5f * totalH, depthDx = depthDy / std::tan(float(35 * M_PI / 180));
+  const float frontW = std::max(10.0f, x1 - x0 - depthDx), frontH = totalH - depthDy;
+  auto X = [&](double f, double speed) {
+    return float(x0 + (f - fMin) / (fMax - fMin) * frontW + (speed - sMin) / (sMax - sMin) * depthDx);
+  };
+  auto Y = [&](double a, double speed) {
+    return float(yBottom - (a - at.axisMin) / (at.axisMax - at.axisMin) * frontH -
+                 (speed - sMin) / (sMax - sMin) * depthDy);
+  };
+  const float lw = std::max(1.0f, scene.px(style.axisLinePt)), tick = scene.px(style.tickLengthPt);
+  const float pad = scene.px(style.padPt);
+
+  // The floor: its outline (front edge, right edge, back edge, left edge) in grey.
+  scene.canvas.polyline({{X(fMin, sMin), Y(at.axisMin, sMin)}, {X(fMax, sMin), Y(at.axisMin, sMin)},
+                         {X(fMax, sMax), Y(at.axisMin, sMax)}, {X(fMin, sMax), Y(at.axisMin, sMax)}},
+                        lw, kGrey, true);
+
+  // Slices back to front; before each slice, the order lines' piece on the floor between
+  // it and the slice behind, so nearer slices cover them too.
+  const Rgba8 lineColor{0, 60, 120, 255}, orderColor = {213, 94, 0, 255};
+  const float w = std::max(1.0f, scene.px(0.7f));
+  const double aFloor = at.axisMin;
+  // Slices at least 2.5 pt apart in depth, so lines do not merge; the latest is always drawn.
+  const double spacing = depthDy * (nS > 1 ? (d.speed.back() - d.speed.front()) / (nS - 1) : 1.0) / (sMax - sMin);
+  const std::size_t stride = std::max<std::size_t>(1, std::size_t(std::ceil(scene.px(2.5f) / std::max(spacing, 1e-6))));
+  std::vector<std::size_t> drawn;
+  for (std::size_t k = nS; k-- > 0;)
+    if ((nS - 1 - k) % stride == 0) drawn.push_back(k);
+  std::size_t behind = nS;  // the slice drawn before (further back)
+  for (std::size_t k : drawn) {
+    const double sp = d.speed[k];
+    if (sp < sMin || sp > sMax) continue;
+    if (behind < nS) {
+      for (double order : {1.0, 0.5}) {
+        const double fa = order * sp, fb = order * d.speed[behind];
+        if (fb <= fMax)
+          scene.canvas.line({X(fa, sp), Y(aFloor, sp)}, {X(fb, d.speed[behind]), Y(aFloor, d.speed[behind])},
+                            std::max(1.0f, scene.px(1.0f)), orderColor);
+      }
+    }
+    behind = k;
+    std::vector<Point2> curve;
+    for (std::size_t b = 0; b < nF; ++b) {
+      if (d.frequency[b] < fMin || d.frequency[b] > fMax) continue;
+      const double a = std::clamp(amp(k, b), at.axisMin, at.axisMax);
+      curve.push_back({X(d.frequency[b], sp), Y(a, sp)});
+    }
+    const float base = Y(aFloor, sp);
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+      const Point2 a = curve[i], b = curve[i + 1];
+      scene.canvas.fillConvex({{a.x, base}, a, b, {b.x, base}}, kWhite);
+    }
+    scene.canvas.polyline(curve, w, lineColor);
+  }
+  // Labels of the order lines at the back.
+  for (const auto& [order, name] : {std::pair{1.0, "1X"}, std::pair{0.5, "0.5X"}}) {
+    double sEnd = sMax;
+    if (order * sEnd > fMax) sEnd = fMax / order;
+    scene.texts.push_back({X(order * sEnd, sEnd), Y(aFloor, sEnd) - pad, name, style.tickPt, 0.5f, 1.0f, false,
+                           false, orderColor});
+  }
+
+  // Frequency axis along the front edge.
+  const float yFront = Y(aFloor, sMin);
+  scene.canvas.line({X(fMin, sMin), yFront}, {X(fMax, sMin), yFront}, lw, kBlack);
+  for (std::size_t k = 0; k < ft.values.size(); ++k) {
+    const float x = X(ft.values[k], sMin);
+    scene.canvas.fillRect(x - lw / 2, yFront, x + lw / 2, yFront + tick, kBlack);
+    scene.texts.push_back({x, yFront + tick + pad, ft.labels[k], style.tickPt, 0.5f, 0.0f});
+  }
+  const float tickH = fonts.measure("0", style.tickPt).height;
+  scene.texts.push_back({(X(fMin, sMin) + X(fMax, sMin)) / 2, yFront + tick + pad + tickH + pad, "Frequency [Hz]",
+                         style.labelPt, 0.5f, 0.0f});
+  // Speed axis along the right floor edge.
+  scene.canvas.line({X(fMax, sMin), Y(aFloor, sMin)}, {X(fMax, sMax), Y(aFloor, sMax)}, lw, kBlack);
+  float widest = 0;
+  for (std::size_t k = 0; k < st.values.size(); ++k) {
+    const float x = X(fMax, st.values[k]), y = Y(aFloor, st.values[k]);
+    scene.canvas.line({x, y}, {x + tick, y}, lw, kBlack);
+    scene.texts.push_back({x + tick + pad, y, st.labels[k], style.tickPt, 0.0f, 0.5f});
+    widest = std::max(widest, fonts.measure(st.labels[k], style.tickPt).width);
+  }
+  scene.texts.push_back({std::min(X(fMax, sMax) + tick + pad + widest, outer.x1 - pad),
+                         Y(aFloor, sMax) + 0.6f * fonts.measure("0", style.tickPt).height, "Rotor speed f [Hz]",
+                         style.labelPt, 1.0f, 0.0f});
+  // Amplitude axis: vertical at the front-left corner.
+  scene.canvas.line({X(fMin, sMin), Y(at.axisMin, sMin)}, {X(fMin, sMin), Y(at.axisMax, sMin)}, lw, kBlack);
+  widest = 0;
+  for (std::size_t k = 0; k < at.values.size(); ++k) {
+    const float x = X(fMin, sMin), y = Y(at.values[k], sMin);
+    scene.canvas.fillRect(x - tick, y - lw / 2, x, y + lw / 2, kBlack);
+    scene.texts.push_back({x - tick - pad, y, at.labels[k], style.tickPt, 1.0f, 0.5f});
+    widest = std::max(widest, fonts.measure(at.labels[k], style.tickPt).width);
+  }
+  {
+    TextItem t{X(fMin, sMin) - tick - 2 * pad - widest, (Y(at.axisMin, sMin) + Y(at.axisMax, sMin)) / 2,
+               d.logAmplitude ? "log\u2081\u2080 " + d.amplitudeLabel : d.amplitudeLabel, style.labelPt, 0.5f, 1.0f};
+    t.vertical = true;
+    scene.texts.push_back(t);
+  }
+  drawTitle(scene, {x0, yTop, x1 + depthLabelW, yBottom}, title, style);
+}
+
+Figure renderWaterfallFigure(Renderer& renderer, const SpectrumMap& d, const FigureSize& size) {
+  const FontSet& fonts = renderer.fonts(size.dpi);
+  Scene s;
+  s.width = size.width();
+  s.height = size.height();
+  s.dpi = size.dpi;
+  drawWaterfall(s, fonts, {0, 0, float(s.width), float(s.height)}, d, "Waterfall of the run-up");
+  return {renderer.render(s), {size.dpi, {{"Figure", "waterfall"},
+                                          {"Parameters", std::to_string(d.speed.size()) + " slices x " +
+                                                             std::to_string(d.frequency.size()) + " bins"}}}};
+}
+
+}  // namespace rotorsim
