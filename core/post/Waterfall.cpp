@@ -64,8 +64,12 @@ WaterfallWindow chooseWaterfallWindow(std::span<const double> speed, double fs,
     T = p.fixedWindow;
     w.rule = "fixed";
   } else {
-    const double fmin = *std::min_element(speed.begin(), speed.end());
-    if (!(fmin > 0.0)) throw std::invalid_argument("waterfall: rotor speed must be > 0 for the window rule");
+    // f_min at least 5 % of the top speed: a run-up from standstill still gets a finite window.
+    const auto [lo, hi] = std::minmax_element(speed.begin(), speed.end());
+    const double fmin = std::max(*lo, 0.05 * *hi);
+    if (!(fmin > 0.0))
+      throw InputError("waterfall: the rotor speed never rises above 0 Hz; the window rule needs a "
+                       "turning rotor (or set a fixed window)");
     const double tRes = 1.0 / (p.resolutionOrder * fmin);
     if (w.rampRate <= 0.0) {
       T = tRes;

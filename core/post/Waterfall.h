@@ -3,7 +3,8 @@
 // against rotor speed (MODEL.md §6, paper Figs. 10-11).
 //
 // Window: Hann. Its length T follows from the ramp rate r = |df/dt| (least-squares slope
-// of the rotor speed over time) and the lowest rotor speed f_min:
+// of the rotor speed over time) and the lowest rotor speed f_min (at least 5 % of the top
+// speed, so that a run-up from standstill still gets a finite window):
 //   T_chirp = 1/sqrt(r)                      the 1X line moves by one bin width (1/T) across
 //                                            the window: time and frequency smearing balance
 //   T_res   = 1/(resolutionOrder * f_min)    bin width <= resolutionOrder * f_min

@@ -5,6 +5,7 @@
 #include <complex>
 #include <numbers>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "core/post/SpectralPeak.h"
@@ -153,6 +154,45 @@ TEST(Waterfall, SliceSpeedIsTheSpeedAtTheWindowCentre) {
   ASSERT_GT(w.slices(), 10u);
   for (std::size_t s = 0; s < w.slices(); s += 17)
     EXPECT_NEAR(w.sliceSpeed[s], 333.0 + 2667.0 * w.sliceTime[s] / 2.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace rotorsim
+
+namespace rotorsim {
+namespace {
+
+TEST(Waterfall, ConcurrentAnalysesAgreeWithSequentialOnes) {
+  // `rotorsim study` may analyse two runs at once: FFTW plans are made under a lock and
+  // executed without one; the results must equal the sequential ones bit for bit.
+  const double fs = 10000.0;
+  const auto f = linearRamp(333.0, 1500.0, 1.0, fs);
+  std::vector<double> x(f.size()), y(f.size());
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    x[k] = 1e-6 * std::cos(0.37 * k);
+    y[k] = 1e-6 * std::sin(0.11 * k);
+  }
+  const Waterfall a = computeWaterfall(x, f, fs);
+  const Waterfall b = computeFullSpectrumWaterfall(x, y, f, fs);
+  Waterfall a2, b2;
+  std::thread t1([&] { a2 = computeWaterfall(x, f, fs); });
+  std::thread t2([&] { b2 = computeFullSpectrumWaterfall(x, y, f, fs); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a.amplitude, a2.amplitude);
+  EXPECT_EQ(b.amplitude, b2.amplitude);
+}
+
+TEST(Waterfall, RunUpFromStandstillGetsAFiniteWindow) {
+  // f_min is floored at 5 % of the top speed: 0 -> 1000 Hz in 1 s uses f_min = 50 Hz,
+  // T_res = 1/(0.1*50) = 0.2 s, T_speed = 0.05*50/1000 = 2.5 ms: the resolution rule wins
+  // (flagged), N = 0.2 s * 10 kHz = 2000.
+  const double fs = 10000.0;
+  const auto f = linearRamp(0.0, 1000.0, 1.0, fs);
+  const WaterfallWindow w = chooseWaterfallWindow(f, fs);
+  EXPECT_EQ(w.rule, "resolution");
+  EXPECT_TRUE(w.speedChangeExceeded);
+  EXPECT_NEAR(static_cast<double>(w.length), 2000.0, 1.0);
 }
 
 }  // namespace
