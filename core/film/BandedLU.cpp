@@ -17,22 +17,22 @@ void BandedLU::setZero() { std::fill(a_.begin(), a_.end(), 0.0); }
 
 bool BandedLU::factorize() {
   for (int k = 0; k < n_; ++k) {
-    double* rowK = &a_[static_cast<std::size_t>(k) * width_];
-    const double pivot = rowK[kl_];
+    float* rowK = &a_[static_cast<std::size_t>(k) * width_];
+    const float pivot = rowK[kl_];
     if (!std::isfinite(pivot) || pivot == 0.0) return false;
-    const double inv = 1.0 / pivot;
+    const float inv = 1.0f / pivot;
     const int lastRow = std::min(n_ - 1, k + kl_);
     const int lastCol = std::min(n_ - 1, k + ku_);
     const int count = lastCol - k;  // columns k+1 .. lastCol
     for (int r = k + 1; r <= lastRow; ++r) {
-      double* rowR = &a_[static_cast<std::size_t>(r) * width_];
-      double& lrk = rowR[k - r + kl_];
+      float* rowR = &a_[static_cast<std::size_t>(r) * width_];
+      float& lrk = rowR[k - r + kl_];
       if (lrk == 0.0) continue;  // no fill from this row: skip (common near the band edge)
-      const double l = lrk * inv;
+      const float l = lrk * inv;
       lrk = l;
       // Columns k+1.. of row r start at offset (k+1-r+kl) and of row k at kl+1.
-      double* dst = rowR + (k + 1 - r + kl_);
-      const double* src = rowK + kl_ + 1;
+      float* dst = rowR + (k + 1 - r + kl_);
+      const float* src = rowK + kl_ + 1;
       for (int c = 0; c < count; ++c) dst[c] -= l * src[c];
     }
   }
@@ -42,7 +42,7 @@ bool BandedLU::factorize() {
 void BandedLU::solve(double* b) const {
   // Forward: L y = b (unit lower).
   for (int r = 0; r < n_; ++r) {
-    const double* row = &a_[static_cast<std::size_t>(r) * width_];
+    const float* row = &a_[static_cast<std::size_t>(r) * width_];
     const int first = std::max(0, r - kl_);
     double s = b[r];
     for (int c = first; c < r; ++c) s -= row[c - r + kl_] * b[c];
@@ -50,7 +50,7 @@ void BandedLU::solve(double* b) const {
   }
   // Backward: U x = y.
   for (int r = n_ - 1; r >= 0; --r) {
-    const double* row = &a_[static_cast<std::size_t>(r) * width_];
+    const float* row = &a_[static_cast<std::size_t>(r) * width_];
     const int last = std::min(n_ - 1, r + ku_);
     double s = b[r];
     for (int c = r + 1; c <= last; ++c) s -= row[c - r + kl_] * b[c];

@@ -4,6 +4,11 @@
 // The film Jacobians it serves are diagonally dominant by columns (Poiseuille: an
 // M-matrix; upwind Couette and storage add to the diagonal), so no pivoting is needed;
 // a vanishing pivot is reported instead. Storage is allocated once, in resize().
+//
+// The factors are stored in single precision: the factorisation is most of a film solve's
+// time and float halves its memory traffic and doubles the SIMD width. It only serves
+// Newton's correction, so the residual, assembled in double, still converges to the
+// double-precision tolerance (an inexact Newton; measured: the same iteration counts).
 #include <cstddef>
 #include <vector>
 
@@ -13,7 +18,7 @@ class BandedLU {
  public:
   void resize(int n, int kl, int ku);
   void setZero();
-  double& at(int row, int col) { return a_[static_cast<std::size_t>(row) * width_ + (col - row + kl_)]; }
+  float& at(int row, int col) { return a_[static_cast<std::size_t>(row) * width_ + (col - row + kl_)]; }
   // In place; false if a pivot is not finite or below tiny * |row scale|.
   bool factorize();
   void solve(double* rhs) const;  // overwrites rhs with the solution
@@ -21,7 +26,7 @@ class BandedLU {
 
  private:
   int n_ = 0, kl_ = 0, ku_ = 0, width_ = 0;
-  std::vector<double> a_;
+  std::vector<float> a_;
 };
 
 }  // namespace rotorsim

@@ -128,8 +128,10 @@ struct ReynoldsSolver::Impl {
     elrodScale = std::max(12.0 * spec.viscosity * std::abs(uMean) * grid.dx / (c * c), 1.0e3);
     markHoles(spec, grid, k, supply);
     for (int cidx = 0; cidx < grid.solverCells(); ++cidx)
-      if (supply.kind[cidx] != SupplyKind::None) u[cidx] = heldUnknown(supply.pressure[cidx]);
+      if (fullyHeld(cidx)) u[cidx] = heldUnknown(supply.pressure[cidx]);
   }
+
+  bool fullyHeld(int c) const { return supply.coverage[c] >= 1.0; }
 
   double heldUnknown(double pressure) const {
     return spec.model == CavitationModel::Elrod ? pressure - spec.cavitationPressure
@@ -197,10 +199,11 @@ struct ReynoldsSolver::Impl {
     const double twelveEta = 12.0 * spec.viscosity;
     std::fill(netOutflow.begin(), netOutflow.end(), 0.0);
     if (withJacobian) jacobian.setZero();
-    auto held = [&](int c) { return supply.kind[c] != SupplyKind::None; };
+    // A partly covered supply cell weighs its flow balance by the uncovered share.
     auto addJ = [&](int rowCell, int colCell, double v) {
-      if (held(rowCell)) return;
-      jacobian.at(rowOf[rowCell], rowOf[colCell]) += v;
+      const double w = supply.coverage[rowCell];
+      if (w >= 1.0) return;
+      jacobian.at(rowOf[rowCell], rowOf[colCell]) += (1.0 - w) * v;
     };
     const double Um = uMean;
     // Circumferential faces (periodic): Poiseuille + upwind Couette.
@@ -258,9 +261,10 @@ struct ReynoldsSolver::Impl {
     }
     double worst = 0.0;
     for (int c = 0; c < g.solverCells(); ++c) {
-      if (held(c)) {
-        residual[c] = conductanceRef * (u[c] - heldUnknown(supply.pressure[c]));
-        if (withJacobian) jacobian.at(rowOf[c], rowOf[c]) = conductanceRef;
+      const double w = supply.coverage[c];
+      if (w > 0.0) {
+        residual[c] = (1.0 - w) * netOutflow[c] + w * conductanceRef * (u[c] - heldUnknown(supply.pressure[c]));
+        if (withJacobian) jacobian.at(rowOf[c], rowOf[c]) += w * conductanceRef;
       } else {
         residual[c] = netOutflow[c];
       }
@@ -305,7 +309,7 @@ struct ReynoldsSolver::Impl {
       for (int c = 0; c < n; ++c) rhs[rowOf[c]] = -residual[c];
       jacobian.solve(rhs.data());
       for (int c = 0; c < n; ++c) {
-        if (supply.kind[c] != SupplyKind::None) continue;
+        if (fullyHeld(c)) continue;
         const double before = u[c];
         u[c] += rhs[rowOf[c]];
         safeguard(c, before);
@@ -350,7 +354,7 @@ struct ReynoldsSolver::Impl {
         if (supply.kind[c] == SupplyKind::Groove) groove += netOutflow[c];
         if (supply.kind[c] == SupplyKind::Hole) hole += netOutflow[c];
         pMax = std::max(pMax, pc);
-        if (supply.kind[c] == SupplyKind::None) fMin = std::min(fMin, F[c]);
+        if (supply.coverage[c] < 0.5) fMin = std::min(fMin, F[c]);
       }
       const int edges = g.symmetric ? 1 : 2;
       for (int e = 0; e < edges; ++e) {
@@ -379,7 +383,7 @@ struct ReynoldsSolver::Impl {
         result.pressure[k] = reported(c);
         result.fraction[k] = F[c];
         result.gap[k] = hCentre[i];
-        result.supplyCell[k] = supply.kind[c] != SupplyKind::None;
+        result.supplyCell[k] = supply.coverage[c] >= 0.5;
       }
   }
 
