@@ -19,14 +19,13 @@ Vec3d fromHex(unsigned hex) {
 // viridis' nine key colours at t = k/8 as published by the viridis authors (R package
 // viridisLite, viridis(9)). Catmull-Rom through them in Oklab keeps the lightness ramp
 // smooth and monotone.
-Colormap buildViridis() {
+Vec3d viridisAt(double tUnit) {
   const unsigned keys[9] = {0x440154, 0x472D7B, 0x3B528B, 0x2C728E, 0x21908C,
                             0x27AD81, 0x5DC863, 0xAADC32, 0xFDE725};
   Vec3d p[9];
   for (int k = 0; k < 9; ++k) p[k] = srgbToOklab(fromHex(keys[k]));
-  Colormap map{"viridis", {}};
-  for (int e = 0; e < 256; ++e) {
-    const double t = e / 255.0 * 8.0;
+  {
+    const double t = std::clamp(tUnit, 0.0, 1.0) * 8.0;
     const int k = std::min(int(t), 7);
     const double s = t - k;
     const Vec3d& p1 = p[k];
@@ -37,9 +36,13 @@ Colormap buildViridis() {
     auto cr = [s](double a, double b, double c, double d) {
       return 0.5 * ((2 * b) + (-a + c) * s + (2 * a - 5 * b + 4 * c - d) * s * s + (-a + 3 * b - 3 * c + d) * s * s * s);
     };
-    map.table[e] = toRgba8(oklabToSrgb({cr(p0.x, p1.x, p2.x, p3.x), cr(p0.y, p1.y, p2.y, p3.y),
-                                        cr(p0.z, p1.z, p2.z, p3.z)}));
+    return oklabToSrgb({cr(p0.x, p1.x, p2.x, p3.x), cr(p0.y, p1.y, p2.y, p3.y), cr(p0.z, p1.z, p2.z, p3.z)});
   }
+}
+
+Colormap buildViridis() {
+  Colormap map{"viridis", {}};
+  for (int e = 0; e < 256; ++e) map.table[e] = toRgba8(viridisAt(e / 255.0));
   return map;
 }
 
@@ -79,10 +82,14 @@ Vec3d morelandInterpolate(Vec3d rgb1, Vec3d rgb2, double t) {
   return labToSrgb(fromMsh({(1 - t) * a.M + t * b.M, (1 - t) * a.s + t * b.s, (1 - t) * a.h + t * b.h}));
 }
 
+Vec3d coolWarmAt(double t) {
+  const Vec3d blue{59 / 255.0, 76 / 255.0, 192 / 255.0}, red{180 / 255.0, 4 / 255.0, 38 / 255.0};
+  return morelandInterpolate(blue, red, std::clamp(t, 0.0, 1.0));
+}
+
 Colormap buildCoolWarm() {
   Colormap map{"cool-warm", {}};
-  const Vec3d blue{59 / 255.0, 76 / 255.0, 192 / 255.0}, red{180 / 255.0, 4 / 255.0, 38 / 255.0};
-  for (int e = 0; e < 256; ++e) map.table[e] = toRgba8(morelandInterpolate(blue, red, e / 255.0));
+  for (int e = 0; e < 256; ++e) map.table[e] = toRgba8(coolWarmAt(e / 255.0));
   return map;
 }
 
@@ -93,6 +100,10 @@ const Colormap& colormap(ColormapName name) {
   static const Colormap viridis = buildViridis();
   static const Colormap coolWarm = buildCoolWarm();
   return name == ColormapName::CoolWarm ? coolWarm : viridis;
+}
+
+Vec3d colormapDefinition(ColormapName name, double t) {
+  return name == ColormapName::CoolWarm ? coolWarmAt(t) : viridisAt(t);
 }
 
 bool parseColormapName(const std::string& text, ColormapName& out) {

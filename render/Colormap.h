@@ -8,6 +8,7 @@
 #include <array>
 #include <string>
 
+#include "render/ColorSpace.h"
 #include "render/Image.h"
 
 namespace rotorsim {
@@ -28,6 +29,9 @@ struct Colormap {
 };
 
 const Colormap& colormap(ColormapName name);
+// The map's continuous definition at t in [0, 1] as sRGB in [0, 1], before rounding to
+// 8 bits: table entry k is this at t = k / 255, rounded.
+Vec3d colormapDefinition(ColormapName name, double t);
 // "viridis", "cool-warm"; false if unknown.
 bool parseColormapName(const std::string& text, ColormapName& out);
 

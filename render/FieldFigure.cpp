@@ -157,6 +157,7 @@ void drawFieldPanels(Scene& scene, const FontSet& fonts, PixelRect outer, const 
     p.bar.valueMin = *pLo;
     p.bar.valueMax = *pHi > *pLo ? *pHi : *pLo + 1e-3;
     p.bar.label = "Pressure p [MPa]";
+    p.bar.map = options.pressureMap;
   }
   const std::size_t kMax = std::size_t(pHi - p.values.begin());
   p.markI = int(kMax / nZ);

@@ -20,6 +20,7 @@ struct FieldFigureOptions {
   bool gaugePressure = false;   // p - p_amb on a diverging map centred on ambient
   int contourCount = 5;         // iso-lines at nice values inside the data range; 0 = none
   bool smooth = true;           // bilinear between cell centres, else flat cells
+  ColormapName pressureMap = ColormapName::Viridis;  // for absolute pressure
 };
 
 // Builds the picture (CPU only). Throws std::invalid_argument if the result's arrays do not
