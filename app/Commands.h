@@ -10,5 +10,7 @@ namespace rotorsim::app {
 using CommandAction = std::function<int()>;
 
 void registerFilmCommand(CLI::App& app, CommandAction& run);
+void registerModelCommand(CLI::App& app, CommandAction& run);
+void registerModesCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace rotorsim::app

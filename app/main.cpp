@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
 
   rotorsim::app::CommandAction run;
   rotorsim::app::registerFilmCommand(app, run);
+  rotorsim::app::registerModelCommand(app, run);
+  rotorsim::app::registerModesCommand(app, run);
 
   try {
     app.parse(argc, argv);

@@ -47,7 +47,7 @@ double modalAssuranceCriterion(const Eigen::VectorXcd& a, const Eigen::VectorXcd
   return den > 0.0 ? std::norm(a.dot(b)) / den : 0.0;
 }
 
-std::vector<DampedMode> dampedModes(const LinearRotorSystem& sys, int maxModes) {
+std::vector<DampedMode> dampedModes(const LinearRotorSystem& sys, int maxModes, double maxDampingRatio) {
   const int n = sys.dofCount;
   // State x = (y, y'/w0) with y = L^T q, M = L L^T: then x' = A x with
   // A = [0, w0 I; -K~/w0, -D~], K~ = L^-1 K L^-T, D~ = L^-1 D L^-T, a similarity transform of
@@ -71,7 +71,7 @@ std::vector<DampedMode> dampedModes(const LinearRotorSystem& sys, int maxModes) 
   double scale = 0.0;
   for (int i = 0; i < lam.size(); ++i) scale = std::max(scale, std::abs(lam(i)));
   for (int i = 0; i < lam.size(); ++i)
-    if (lam(i).imag() > 1e-9 * scale) order.push_back(i);
+    if (lam(i).imag() > 1e-9 * scale && -lam(i).real() < maxDampingRatio * std::abs(lam(i))) order.push_back(i);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return lam(a).imag() < lam(b).imag(); });
 
   std::vector<DampedMode> modes;

@@ -27,10 +27,13 @@ struct DampedMode {
 };
 
 // Modes with omega_d > 0, sorted by frequency, at most maxModes (all if <= 0). Overdamped
-// (real) eigenvalues are not modes and are left out. Repeated eigenvalues (e.g. the x and y
+// motions are not vibration modes and are left out: real eigenvalues, and complex ones with
+// a damping ratio >= maxDampingRatio (e.g. the highest FE modes under stiffness-proportional
+// damping, zeta = beta w / 2 > 1, which the gyroscopic coupling makes slightly complex). Repeated eigenvalues (e.g. the x and y
 // planes of an isotropic rotor at rest) are split into their forward and backward circular
 // combinations, so every mode has a whirl direction.
-std::vector<DampedMode> dampedModes(const LinearRotorSystem& sys, int maxModes = 0);
+std::vector<DampedMode> dampedModes(const LinearRotorSystem& sys, int maxModes = 0,
+                                    double maxDampingRatio = 0.99);
 
 // |a^H b|^2 / ((a^H a)(b^H b)), Allemang & Brown (1982).
 double modalAssuranceCriterion(const Eigen::VectorXcd& a, const Eigen::VectorXcd& b);

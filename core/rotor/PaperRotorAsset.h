@@ -8,8 +8,8 @@ namespace rotorsim {
 inline constexpr const char* kPaperRotorToml = R"toml(# The rotor of the paper (seed-paper.md, Tables 1-3, Fig. 1; MODEL.md sections 1-2):
 # an elastic steel shaft on two full-floating ring bearings with a rigid disk at mid-span.
 # Positions are measured along the shaft from its left end (z = 0); mid-span is z = 68.5 mm.
-# Keys carry their unit in the name. Every value the paper does not give is marked
-# "# assumption:"; `rotorsim model` lists them. Built into the program as the default config.
+# Keys carry their unit in the name. Every value the paper does not give carries an
+# "assumption" comment; `rotorsim model` lists them. Built into the program as the default config.
 
 [rotor]
 type = "timoshenko"
@@ -90,7 +90,7 @@ hole_diameter_mm = 1.5                 # assumption: MODEL.md section 2
 groove_width_mm = 1.0                  # assumption: housing supply groove at the outer film's mid-plane
 supply_pressure_bar = 2.0              # gauge, paper Sect. 3
 supply_temperature_K = 310.0           # paper Sect. 3
-ambient_pressure_bar = 1.01            # absolute; assumption: p_amb = 0.101 MPa (paper Table 4)
+ambient_pressure_bar = 1.01            # assumption: absolute p_amb = 0.101 MPa (paper Table 4)
 
 [[bearings]]
 name = "B2"
