@@ -251,6 +251,33 @@ RunLayout readLayout(hid_t file, const std::string& path) {
   return l;
 }
 
+constexpr const char* kCheckpointSlots[2] = {"checkpoint_0", "checkpoint_1"};
+
+struct SlotState {
+  bool exists = false, valid = false;
+  int sequence = 0;
+};
+
+SlotState slotState(hid_t file, int slot) {
+  SlotState st;
+  if (H5Lexists(file, kCheckpointSlots[slot], H5P_DEFAULT) <= 0) return st;
+  st.exists = true;
+  Handle g(H5Gopen2(file, kCheckpointSlots[slot], H5P_DEFAULT));
+  if (g.id < 0 || H5Aexists(g, "valid") <= 0 || H5Aexists(g, "sequence") <= 0) return st;
+  int valid = 0, seq = 0;
+  {
+    Handle a(H5Aopen(g, "valid", H5P_DEFAULT));
+    H5Aread(a, H5T_NATIVE_INT, &valid);
+  }
+  {
+    Handle a(H5Aopen(g, "sequence", H5P_DEFAULT));
+    H5Aread(a, H5T_NATIVE_INT, &seq);
+  }
+  st.valid = valid == 1;
+  st.sequence = seq;
+  return st;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -272,6 +299,7 @@ struct RunFileWriter::Impl {
   };
   std::vector<Film> films;
   int blockSamples = 256;
+  int checkpointSequence = 0;  // sequence number of the newest checkpoint written
   double lastTime = 0.0;
   bool finished = false;
 
@@ -404,6 +432,8 @@ RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, 
     }
     impl->films.push_back(std::move(film));
   }
+  for (int slot = 0; slot < 2; ++slot)
+    impl->checkpointSequence = std::max(impl->checkpointSequence, slotState(impl->file, slot).sequence);
   impl->lastTime = keep > 0 ? time[keep - 1] : 0.0;
   writeStringAttr(impl->meta, "status", "interrupted");
   writeScalarAttr(impl->meta, "stop_time_s", H5T_NATIVE_DOUBLE, impl->lastTime);
@@ -500,6 +530,60 @@ void RunFileWriter::finish(const std::string& status, double stopTime) {
   writeScalarAttr(impl_->meta, "stop_time_s", H5T_NATIVE_DOUBLE, stopTime);
   check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
   impl_->finished = true;
+}
+
+const std::vector<double>* RunCheckpoint::find(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return &values[i];
+  return nullptr;
+}
+
+void RunFileWriter::writeCheckpoint(const RunCheckpoint& cp) {
+  if (cp.names.size() != cp.values.size())
+    throw std::invalid_argument("writeCheckpoint: one value array per name");
+  for (const auto& n : cp.names)
+    if (n.empty() || n == "names" || n.find('/') != std::string::npos || n == ".")
+      throw std::invalid_argument("writeCheckpoint: '" + n + "' is not a valid part name");
+  flush();
+  QuietHdf5 quiet;
+  const hid_t file = impl_->file;
+  // Overwrite the older (or an invalid / missing) slot; the other stays the fallback.
+  const SlotState s0 = slotState(file, 0), s1 = slotState(file, 1);
+  int slot = 0;
+  if (!s0.valid) slot = 0;
+  else if (!s1.valid) slot = 1;
+  else slot = s0.sequence <= s1.sequence ? 0 : 1;
+  const char* gname = kCheckpointSlots[slot];
+  Handle g(H5Lexists(file, gname, H5P_DEFAULT) > 0
+               ? H5Gopen2(file, gname, H5P_DEFAULT)
+               : H5Gcreate2(file, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  check(g.id, "H5Gopen/H5Gcreate", gname);
+  writeScalarAttr(g, "valid", H5T_NATIVE_INT, 0);
+  check(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  if (H5Lexists(g, "names", H5P_DEFAULT) > 0) H5Ldelete(g, "names", H5P_DEFAULT);
+  writeStringDataset(g, "names", cp.names, false);
+  for (std::size_t i = 0; i < cp.names.size(); ++i) {
+    const char* name = cp.names[i].c_str();
+    const auto& v = cp.values[i];
+    const hsize_t n = v.size();
+    if (H5Lexists(g, name, H5P_DEFAULT) > 0) {
+      Handle ds(check(H5Dopen2(g, name, H5P_DEFAULT), "H5Dopen", name));
+      Handle sp(H5Dget_space(ds));
+      if (static_cast<hsize_t>(H5Sget_simple_extent_npoints(sp)) == n) {
+        if (n > 0) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "H5Dwrite", name, 0);
+        continue;
+      }
+      H5Ldelete(g, name, H5P_DEFAULT);  // size changed: recreate
+    }
+    Handle sp(H5Screate_simple(1, &n, nullptr));
+    Handle ds(check(H5Dcreate2(g, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Dcreate", name));
+    if (n > 0) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "H5Dwrite", name, 0);
+  }
+  writeScalarAttr(g, "time_s", H5T_NATIVE_DOUBLE, cp.time);
+  writeScalarAttr(g, "sequence", H5T_NATIVE_INT, ++impl_->checkpointSequence);
+  check(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  writeScalarAttr(g, "valid", H5T_NATIVE_INT, 1);
+  check(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -601,6 +685,25 @@ FieldSnapshot readFieldSnapshot(const std::string& path, int film, std::size_t i
     check(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, out->data()), "H5Dread", name, 0);
   }
   return snap;
+}
+
+CheckpointRead readCheckpoint(const std::string& path) {
+  QuietHdf5 quiet;
+  Handle file = openForRead(path);
+  CheckpointRead out;
+  int best = -1, bestSeq = -1;
+  for (int slot = 0; slot < 2; ++slot) {
+    const SlotState st = slotState(file, slot);
+    if (st.valid && st.sequence > bestSeq) best = slot, bestSeq = st.sequence;
+  }
+  if (best < 0) return out;
+  Handle g(check(H5Gopen2(file, kCheckpointSlots[best], H5P_DEFAULT), "H5Gopen", kCheckpointSlots[best]));
+  out.found = true;
+  out.checkpoint.time = readDoubleAttr(g, "time_s", path);
+  out.checkpoint.names = readStringDataset(g, "names", path);
+  for (const auto& name : out.checkpoint.names)
+    out.checkpoint.values.push_back(readAll<double>(g, name.c_str(), H5T_NATIVE_DOUBLE, path));
+  return out;
 }
 
 std::vector<double> columnOf(const std::vector<double>& table, std::size_t samples,

@@ -30,6 +30,8 @@
 //     time_s            [n_snap]              snapshot times [s]
 //     p_Pa              [n_snap, N_phi, N_z]  pressure (absolute) [Pa], cell (i, j) = (phi, z)
 //     F                 [n_snap, N_phi, N_z]  lubricant fraction [-]
+//   /checkpoint_0, /checkpoint_1  the last two solver checkpoints (see writeCheckpoint);
+//       attributes time_s, valid (int), sequence (int); one double dataset per named part
 // Datasets with zero columns (no rings, no films) are omitted.
 //
 // Crash safety: the file is created with status "interrupted" and flushed (H5Fflush) after
@@ -84,6 +86,15 @@ struct RunData {
   std::vector<std::vector<double>> snapshotTimes;  // per film
 };
 
+// Whatever the simulator needs to continue a run bit for bit from `time`: the state vector,
+// each film's F h history, the step size controller's memory, ... as named double arrays.
+struct RunCheckpoint {
+  double time = 0.0;  // [s]
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;
+  const std::vector<double>* find(const std::string& name) const;
+};
+
 struct FieldSnapshot {
   double time = 0.0;
   int cellsCircumferential = 0, cellsAxial = 0;
@@ -119,6 +130,11 @@ class RunFileWriter {
   void appendFields(int film, double time, std::span<const double> pressure,
                     std::span<const double> fraction);
   void flush();  // writes buffered rows, updates stop_time_s, H5Fflush
+  // Flushes the buffered rows, then stores a checkpoint crash-safely: two slots are used in
+  // turn, a slot is marked invalid while it is rewritten and valid only after the data are
+  // flushed, so a kill at any moment leaves the previous checkpoint intact. Resume with
+  // readCheckpoint() + reopen(path, checkpoint.time).
+  void writeCheckpoint(const RunCheckpoint& checkpoint);
   // Final status ("complete" or "failed: <why>") and stop time; flushes. The writer stays
   // usable (a later finish() overwrites).
   void finish(const std::string& status, double stopTime);
@@ -137,6 +153,12 @@ class RunFileWriter {
 // Reads meta, layout, the whole time series and the snapshot times. Missing, empty or
 // non-HDF5 files and files without the layout above are InputErrors naming the file.
 RunData readRunFile(const std::string& path);
+// The newest valid checkpoint; found = false when the file holds none.
+struct CheckpointRead {
+  bool found = false;
+  RunCheckpoint checkpoint;
+};
+CheckpointRead readCheckpoint(const std::string& path);
 // Reads snapshot `index` of film `film`.
 FieldSnapshot readFieldSnapshot(const std::string& path, int film, std::size_t index);
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <thread>
 
+#include <hdf5.h>
+
 #include "core/InputError.h"
 #include "core/io/RunFile.h"
 
@@ -235,6 +237,108 @@ TEST(RunFile, ReopenDropsSamplesAfterResumeTimeAndContinues) {
   expectSample(run, 20, 1.0);
   expectSample(run, 29, 1.0);
   ASSERT_EQ(run.snapshotTimes[0].size(), 1u);  // the snapshot at k = 25 was after 19
+  fs::remove(path);
+}
+
+TEST(RunFile, CheckpointsAlternateSlotsAndSurviveAHalfWrittenOne) {
+  const auto path = tempFile("checkpoint.h5");
+  const RunLayout layout = testLayout();
+  {
+    RunFileWriter w(path.string(), layout, testMeta(), 4);
+    EXPECT_FALSE(readCheckpoint(path.string()).found);
+    for (int c = 1; c <= 3; ++c) {
+      RunCheckpoint cp;
+      cp.time = 0.1 * c;
+      cp.names = {"state", "B1.inner.Fh", "controller"};
+      cp.values = {std::vector<double>(10, 1.0 / c), std::vector<double>(32, -2.0 * c),
+                   std::vector<double>(c, 3.0)};  // a part that changes size
+      w.writeCheckpoint(cp);
+    }
+  }
+  CheckpointRead r = readCheckpoint(path.string());
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.checkpoint.time, 0.1 * 3);
+  ASSERT_NE(r.checkpoint.find("state"), nullptr);
+  EXPECT_EQ(*r.checkpoint.find("state"), std::vector<double>(10, 1.0 / 3));
+  EXPECT_EQ(*r.checkpoint.find("B1.inner.Fh"), std::vector<double>(32, -6.0));
+  EXPECT_EQ(*r.checkpoint.find("controller"), std::vector<double>(3, 3.0));
+  EXPECT_EQ(r.checkpoint.find("nothing"), nullptr);
+  // Mark the newest slot invalid, as a kill in the middle of rewriting it would leave it:
+  // the reader must fall back to the previous checkpoint (time 0.2), intact.
+  {
+    const hid_t file = H5Fopen(path.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    int newest = -1, seq = -1;
+    for (int slot = 0; slot < 2; ++slot) {
+      const std::string g = "checkpoint_" + std::to_string(slot);
+      int s = 0;
+      const hid_t a = H5Aopen_by_name(file, g.c_str(), "sequence", H5P_DEFAULT, H5P_DEFAULT);
+      H5Aread(a, H5T_NATIVE_INT, &s);
+      H5Aclose(a);
+      if (s > seq) seq = s, newest = slot;
+    }
+    const std::string name = "checkpoint_" + std::to_string(newest);
+    const hid_t g = H5Gopen2(file, name.c_str(), H5P_DEFAULT);
+    const hid_t a = H5Aopen(g, "valid", H5P_DEFAULT);
+    const int zero = 0;
+    ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT, &zero), 0);
+    H5Aclose(a);
+    H5Gclose(g);
+    H5Fclose(file);
+  }
+  r = readCheckpoint(path.string());
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.checkpoint.time, 0.1 * 2);
+  EXPECT_EQ(*r.checkpoint.find("B1.inner.Fh"), std::vector<double>(32, -4.0));
+  EXPECT_EQ(*r.checkpoint.find("controller"), std::vector<double>(2, 3.0));
+  fs::remove(path);
+}
+
+TEST(RunFile, KilledRunResumesFromItsCheckpoint) {
+  // The resume flow of `rotorsim run --resume`: a child writes 30 samples with a checkpoint
+  // after sample 19 and is killed; the parent reads the checkpoint, reopens the file at its
+  // time and continues. The result holds samples 0..19 of the first run and the new ones.
+  const auto path = tempFile("resume_killed.h5");
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    try {
+      const RunLayout layout = testLayout();
+      auto* w = new RunFileWriter(path.string(), layout, testMeta(), 8);  // leaked: a kill
+      RunSample s = RunSample::sizedFor(layout);
+      for (int k = 0; k < 30; ++k) {
+        fillSample(s, k);
+        w->appendSample(s);
+        if (k == 19) w->writeCheckpoint({s.time, {"state"}, {std::vector<double>{42.0, 19.0}}});
+      }
+      ::_exit(0);
+    } catch (...) {
+      ::_exit(3);
+    }
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const CheckpointRead cp = readCheckpoint(path.string());
+  ASSERT_TRUE(cp.found);
+  EXPECT_EQ(cp.checkpoint.time, 19 / 20000.0);
+  EXPECT_EQ(*cp.checkpoint.find("state"), (std::vector<double>{42.0, 19.0}));
+  {
+    RunFileWriter w = RunFileWriter::reopen(path.string(), cp.checkpoint.time);
+    EXPECT_EQ(w.samplesWritten(), 20u);
+    RunSample s = RunSample::sizedFor(w.layout());
+    for (int k = 20; k < 30; ++k) {
+      fillSample(s, k, 2.0);
+      w.appendSample(s);
+    }
+    w.finish("complete", 29 / 20000.0);
+  }
+  const RunData run = readRunFile(path.string());
+  EXPECT_EQ(run.meta.status, "complete");
+  ASSERT_EQ(run.series.samples, 30u);
+  expectSample(run, 19, 0.0);
+  expectSample(run, 20, 2.0);
   fs::remove(path);
 }
 
