@@ -50,3 +50,47 @@ TEST(CsvWriter, RoundTripsDoublesExactly) {
 
 }  // namespace
 }  // namespace rotorsim
+
+#include "core/io/CsvTimeseries.h"
+
+namespace rotorsim {
+namespace {
+
+TEST(TimeseriesCsv, MainChannelsMatchTheSample) {
+  RunLayout l;
+  l.dofNames = {"S2.x", "S2.y", "B1.x"};
+  l.ringNames = {"B1.ring"};
+  l.filmNames = {"B1.inner"};
+  l.filmCellsCircumferential = {4};
+  l.filmCellsAxial = {2};
+  const auto path = std::filesystem::temp_directory_path() / "rotorsim_timeseries_test.csv";
+  {
+    TimeseriesCsvWriter w(path.string(), l, {"S2.y"});
+    RunSample s = RunSample::sizedFor(l);
+    s.time = 0.25;
+    s.rotorSpeed = 466.35;
+    s.dof = {1e-6, -2.5e-6, 3e-6};
+    s.ringSpeed = {140.1};
+    s.filmForceX = {1.5};
+    s.filmForceY = {-0.5};
+    s.minGap = {1.2e-6};
+    s.maxPressure = {2.5e6};
+    s.minFraction = {0.85};
+    s.contact = {1};
+    w.append(s);
+  }
+  const auto t = readCsvFile(path.string());
+  std::filesystem::remove(path);
+  const std::vector<std::string> header = {"time_s", "rotor_speed_Hz", "S2.y", "B1.ring.speed_Hz",
+                                           "B1.inner.force_x_N", "B1.inner.force_y_N",
+                                           "B1.inner.h_min_m", "B1.inner.p_max_Pa",
+                                           "B1.inner.F_min", "B1.inner.contact"};
+  EXPECT_EQ(t.header, header);
+  ASSERT_EQ(t.rows.size(), 1u);
+  const std::vector<double> row = {0.25, 466.35, -2.5e-6, 140.1, 1.5, -0.5, 1.2e-6, 2.5e6, 0.85, 1.0};
+  EXPECT_EQ(t.rows[0], row);
+  EXPECT_THROW(TimeseriesCsvWriter("/tmp/x.csv", l, {"S9.x"}), InputError);
+}
+
+}  // namespace
+}  // namespace rotorsim
