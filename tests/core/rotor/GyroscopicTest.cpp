@@ -117,5 +117,74 @@ TEST(Gyroscopic, OverhungDiskWhirlSplitMatchesClosedForm) {
   }
 }
 
+// Campbell tracking through a crossing. A disk at mid-span of a pinned-pinned, nearly
+// massless shaft: translation and tilt decouple (symmetry). Translation: w = sqrt(k/m), no
+// gyroscopic effect; tilt: Id w^2 -/+ Ip W w - k_t = 0 (forward: w rises, backward: falls)
+// (Friswell et al. 2010, Sect. 3.5, disk on a flexible shaft). Flexibilities by the
+// unit-load method with bending and shear: 1/k = L^3/(48EI) + L/(4 kGA),
+// 1/k_t = L/(12EI) + 1/(L kGA). The backward tilt branch falls through the (double)
+// translation frequency; tracking by frequency order would swap modes there, tracking by
+// mode shape (MAC) must not.
+TEST(Campbell, ModesFollowedThroughCrossingByShape) {
+  const double L = 0.4, D = 0.015, m = 2.0, Ip = 0.03, Id = 0.02;
+  RotorSpec spec;
+  ShaftSegmentSpec seg;
+  seg.length = L;
+  seg.section.outerDiameter = D;
+  seg.section.material.density = 7.85;  // shaft mass 0.55 g against the 2 kg disk
+  spec.segments = {seg};
+  BearingSpec b1, b2;
+  b1.position = 0.0;
+  b2.position = L;
+  spec.bearings = {b1, b2};
+  DiskSpec disk;
+  disk.position = L / 2;
+  disk.mass = m;
+  disk.polarInertia = Ip;
+  disk.diametralInertia = Id;
+  spec.disks = {disk};
+  spec.maxElementLength = L / 4;
+  spec.damping.kind = StructuralDampingKind::None;
+  const RotorModel model = buildRotorModel(spec);
+
+  const ShaftSection& s = seg.section;
+  const double EI = s.material.youngsModulus * s.areaMoment();
+  const double kGA = s.shearCoefficient() * s.material.shearModulus() * s.area();
+  const double k = 1.0 / (L * L * L / (48 * EI) + L / (4 * kGA));
+  const double kt = 1.0 / (L / (12 * EI) + 1.0 / (L * kGA));
+  auto branch = [&](int b, double W) {  // 0: translation, 1: backward tilt, 2: forward tilt
+    if (b == 0) return std::sqrt(k / m);
+    const double sg = b == 2 ? 1.0 : -1.0;
+    return (sg * Ip * W + std::sqrt(Ip * Ip * W * W + 4 * Id * kt)) / (2 * Id);
+  };
+
+  std::vector<double> speeds;
+  for (double f = 0.0; f <= 300.0; f += 10.0) speeds.push_back(f);
+  const CampbellDiagram d =
+      campbellDiagram([&](double hz) { return linearRotorSystem(model, 2 * pi * hz); }, speeds, 4);
+  ASSERT_EQ(d.tracks.size(), 4u);
+  // Identify each track's branch at the second speed (at rest the pairs are degenerate).
+  bool orderChanged = false;
+  for (const auto& tr : d.tracks) {
+    const double W1 = 2 * pi * speeds[1];
+    int b = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(tr[1].frequencyHz * 2 * pi - branch(c, W1)) < std::abs(tr[1].frequencyHz * 2 * pi - branch(b, W1))) b = c;
+    for (size_t i = 1; i < speeds.size(); ++i) {
+      const double W = 2 * pi * speeds[i];
+      EXPECT_NEAR(tr[i].frequencyHz * 2 * pi / branch(b, W), 1.0, 2e-3) << "branch " << b << " at " << speeds[i] << " Hz";
+      EXPECT_EQ(tr[i].whirl, tr[1].whirl) << "branch " << b << " at " << speeds[i] << " Hz";
+      if (b == 1 && branch(1, W) < branch(0, W)) orderChanged = true;
+    }
+    if (b == 1) {
+      EXPECT_EQ(tr[1].whirl, Whirl::Backward);
+    }
+    if (b == 2) {
+      EXPECT_EQ(tr[1].whirl, Whirl::Forward);
+    }
+  }
+  EXPECT_TRUE(orderChanged);  // the crossing lies inside the speed range
+}
+
 }  // namespace
 }  // namespace rotorsim
