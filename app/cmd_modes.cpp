@@ -14,6 +14,8 @@
 #include "app/Commands.h"
 #include "core/InputError.h"
 #include "core/io/RotorConfig.h"
+#include "core/oil/TemperatureTable.h"
+#include "core/oil/ThermalClearance.h"
 #include "core/rotor/FilmBearingLinearisation.h"
 #include "core/rotor/ModalAnalysis.h"
 
@@ -32,6 +34,7 @@ struct ModesOptions {
   std::string filmModel = "half-sommerfeld";
   std::string grid = "64x16";
   double temperature = 0.0;  // [K], 0: each station's supply temperature
+  std::string temperatures;  // CSV temperature table (core/oil/TemperatureTable)
 };
 
 [[noreturn]] void bad(const std::string& what, const std::string& allowed) {
@@ -75,13 +78,41 @@ int runModes(const ModesOptions& o) {
       fo.cellsCircumferential < 8 || fo.cellsAxial < 2 || fo.cellsCircumferential > 4096 || fo.cellsAxial > 1024)
     bad("--grid = " + o.grid, "must be NPHIxNZ with 8 <= NPHI <= 4096, 2 <= NZ <= 1024");
   fo.innerTemperature = fo.outerTemperature = o.temperature;
+  if (o.temperature != 0.0 && !o.temperatures.empty())
+    bad("--temperature", "give either --temperature or --temperatures, not both");
+  TemperatureTable table;
+  if (!o.temperatures.empty()) table = readTemperatureTable(o.temperatures);
   bool films = false;
   for (const auto& b : model.bearings) films = films || b.type == SupportType::Plain || b.type == SupportType::FloatingRing;
 
   auto systemAt = [&](double hz) {
     const double w = 2 * std::numbers::pi * hz;
     if (films && !(hz > 0)) bad("--speed = 0", "film bearings need a speed > 0 [Hz] (or --bearings rigid)");
-    return linearRotorSystem(model, w, films ? linearisedFilmCoefficients(model, w, fo) : std::vector<FilmBearingCoefficients>{});
+    if (!films) return linearRotorSystem(model, w);
+    std::vector<FilmBearingCoefficients> coeffs;
+    for (size_t i = 0; i < model.bearings.size(); ++i) {
+      const RotorBearingStation& st = model.bearings[i];
+      if (st.type != SupportType::Plain && st.type != SupportType::FloatingRing) continue;
+      FilmLinearisationOptions so = fo;
+      if (!table.rows.empty()) {
+        // Film temperatures over speed, and the clearances they give (MODEL.md section 4).
+        const BearingTemperatures T = temperaturesAt(table, hz);
+        so.innerTemperature = T.innerFilm;
+        so.outerTemperature = T.outerFilm;
+        ClearanceSpec cs;
+        cs.innerClearance0 = st.film.innerClearance;
+        cs.outerClearance0 = st.type == SupportType::FloatingRing ? st.film.outerClearance : 0.0;
+        cs.shaftRadius = 0.5 * st.journalDiameter;
+        cs.ringOuterRadius = 0.5 * st.film.ringOuterDiameter;
+        if (st.type == SupportType::FloatingRing) {
+          const Clearances c = thermalClearances(cs, T);
+          so.innerClearance = c.inner;
+          so.outerClearance = c.outer;
+        }
+      }
+      coeffs.push_back(linearisedFilmCoefficients(model, static_cast<int>(i), w, so));
+    }
+    return linearRotorSystem(model, w, coeffs);
   };
 
   if (!o.campbell.empty()) {
@@ -157,6 +188,9 @@ void registerModesCommand(CLI::App& app, CommandAction& run) {
       ->capture_default_str();
   c->add_option("--grid", o->grid, "Film grid NPHIxNZ for the linearisation")->capture_default_str();
   c->add_option("--temperature", o->temperature, "Film temperature [K] (default: the supply temperature)");
+  c->add_option("--temperatures", o->temperatures,
+                "Temperature table CSV over speed (e.g. assets/temperatures_default.csv): film temperatures "
+                "and thermal clearances of floating rings at each speed");
   c->callback([o, &run] { run = [o] { return runModes(*o); }; });
 }
 

@@ -328,6 +328,7 @@ void readJeffcott(const std::string& file, const toml::table& root, TableReader&
   j.shaftStiffness = r.number("shaft_stiffness_N_m", "N/m", kPositive);
   j.diskDamping = r.number("disk_damping_N_s_m", "N s/m", kNonNegative, 0.0);
   j.span = r.number("span_mm", "mm", kPositive, 80.0, 1e-3);
+  j.journalDiameter = r.number("journal_diameter_mm", "mm", kPositive, 7.5, 1e-3);
   j.unbalance = r.number("unbalance_g_mm", "g mm", kNonNegative, 0.0, 1e-6);
   j.unbalancePhase = r.number("unbalance_phase_deg", "deg", closed(-360.0, 360.0), 0.0, std::numbers::pi / 180.0);
   r.finish();

@@ -67,7 +67,7 @@ FilmSpec innerFilmSpec(const RotorBearingStation& st, const FilmLinearisationOpt
   s.name = st.name + " inner film";
   s.radius = 0.5 * st.journalDiameter;
   s.length = st.film.innerLength;
-  s.clearance = st.film.innerClearance;
+  s.clearance = o.innerClearance > 0.0 ? o.innerClearance : st.film.innerClearance;
   if (st.film.holeCount > 0) {
     // Supply through holes in the outer body: the ring's connecting holes (floating ring) or
     // feed holes in the housing (plain bearing), at the supply pressure.
@@ -86,7 +86,7 @@ FilmSpec outerFilmSpec(const RotorBearingStation& st, const FilmLinearisationOpt
   s.name = st.name + " outer film";
   s.radius = 0.5 * st.film.ringOuterDiameter;
   s.length = st.film.outerLength;
-  s.clearance = st.film.outerClearance;
+  s.clearance = o.outerClearance > 0.0 ? o.outerClearance : st.film.outerClearance;
   if (st.film.grooveWidth > 0.0) {
     CircumferentialGroove g;
     g.width = st.film.grooveWidth;
@@ -115,7 +115,7 @@ FilmBearingCoefficients linearisedFilmCoefficients(const RotorModel& model, int 
   FilmBearingCoefficients out;
   out.station = index;
   ReynoldsSolver inner(innerFilmSpec(st, o));
-  const double ci = st.film.innerClearance;
+  const double ci = inner.spec().clearance;
 
   if (st.type == SupportType::Plain) {
     FilmKinematics k;
@@ -132,7 +132,7 @@ FilmBearingCoefficients linearisedFilmCoefficients(const RotorModel& model, int 
   out.floatingRing = true;
   out.ringMass = ringMass(st);
   ReynoldsSolver outer(outerFilmSpec(st, o));
-  const double co = st.film.outerClearance;
+  const double co = outer.spec().clearance;
   const Vec2 ringWeight{0.0, -out.ringMass * model.gravity};
 
   FilmKinematics ki, ko;  // inner: journal in ring; outer: ring in housing (at rest)

@@ -17,6 +17,8 @@ struct FilmLinearisationOptions {
   int cellsCircumferential = 64, cellsAxial = 16;
   // Film temperatures [K]; <= 0: the station's supply temperature.
   double innerTemperature = 0.0, outerTemperature = 0.0;
+  // Operating clearances [m] (e.g. from core/oil/ThermalClearance); <= 0: the station's own.
+  double innerClearance = 0.0, outerClearance = 0.0;
   double positionStep = 1e-3;  // perturbation of e, as a fraction of the film's clearance
   double velocityStep = 1e-3;  // perturbation of e', as a fraction of clearance * Omega
 };

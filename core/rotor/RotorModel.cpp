@@ -373,6 +373,7 @@ RotorModel buildJeffcottModel(const JeffcottSpec& spec) {
     st.type = b->type;
     st.linear = b->linear;
     st.film = b->film;
+    st.journalDiameter = spec.journalDiameter;
     model.bearings.push_back(st);
     node = 2;
   }

@@ -87,6 +87,7 @@ struct JeffcottSpec {
   double shaftStiffness = 0.0; // k [N/m] seen by the disk with the journals held
   double diskDamping = 0.0;    // c [N s/m]
   double span = 0.08;          // bearing distance [m] (only places the nodes)
+  double journalDiameter = 7.5e-3;  // at the bearings [m] (film bearings only)
   double unbalance = 0.0;      // at the disk [kg m]
   double unbalancePhase = 0.0; // [rad]
   double gravity = 9.81;       // [m/s^2]
