@@ -38,8 +38,10 @@ double jeffcott(double f, double fn, double zeta) {
 }
 
 RunUp makeRunUp(const std::vector<Burst>& bursts, double noiseUm, bool backward = false,
-                unsigned seed = 1) {
+                unsigned seed = 1, double duration = 5.0, double fs = 10000.0) {
   RunUp ru;
+  ru.duration = duration;
+  ru.fs = fs;
   const std::size_t n = static_cast<std::size_t>(ru.duration * ru.fs);
   ru.speed.resize(n);
   ru.x.resize(n);
@@ -102,6 +104,26 @@ TEST(OilWhipDetection, FindsBothBranchesAndTheResonance) {
   EXPECT_FALSE(a.resonance.atEdge);
   EXPECT_NEAR(a.resonance.rotorSpeed, 1120.0 / std::sqrt(1 - 2 * 0.05 * 0.05), window);
   EXPECT_NEAR(a.resonance.amplitude, jeffcott(1122.8, 1120.0, 0.05), 0.05 * 10.0);
+}
+
+TEST(OilWhipDetection, SameParametersOnTheSlowMeasuredRunUp) {
+  // The measurement ramps over the same speeds in 100 s (paper Sect. 3): the rule picks a
+  // 194 ms window (5.2 Hz bins, 5.2 Hz of speed per window) and the same default
+  // thresholds find the same branches, now resolved to a few Hz. Probe-like noise 0.3 um.
+  const RunUp ru = makeRunUp(kTwoBranches, 0.3, false, 3, 100.0, 8000.0);
+  const Waterfall w = computeWaterfall(ru.x, ru.speed, ru.fs);
+  EXPECT_EQ(w.window.rule, "chirp");
+  const double window = w.window.speedChangePerWindow, bin = w.window.binWidth;
+  EXPECT_NEAR(window, 5.2, 0.1);
+  const OilWhipAnalysis a = detectOilWhip(w);
+  ASSERT_EQ(a.ranges.size(), 2u);
+  EXPECT_NEAR(a.ranges[0].from, 658.0, window);
+  EXPECT_NEAR(a.ranges[0].to, 1038.0, window);
+  EXPECT_NEAR(a.ranges[1].from, 1329.0, window);
+  EXPECT_NEAR(a.ranges[1].to, 2368.0, window);
+  EXPECT_NEAR(a.ranges[0].meanFrequency, 250.0, bin);
+  EXPECT_NEAR(a.ranges[1].meanRatioToShaft, 0.42, 0.005);
+  EXPECT_NEAR(a.resonance.rotorSpeed, 1120.0 / std::sqrt(1 - 2 * 0.05 * 0.05), window);
 }
 
 TEST(OilWhipDetection, FullSpectrumSeesForwardWhirlOnly) {
