@@ -30,6 +30,9 @@ double rampRate(std::span<const double> f, double fs) {
   return std::abs(sxy / sxx) * fs;
 }
 
+// A failed run may end in NaN samples; they must not turn whole slices into NaN.
+double finiteOrZero(double v) { return std::isfinite(v) ? v : 0.0; }
+
 std::vector<double> hannWindow(std::size_t n) {
   // Periodic Hann (DFT-even): sums to exactly n/2, constant overlap-add at hop n/4.
   std::vector<double> w(n);
@@ -129,7 +132,7 @@ Waterfall computeWaterfall(std::span<const double> x, std::span<const double> sp
   const double scale = 2.0 * 1e6 / wsum;  // one-sided amplitude, m -> um
   for (std::size_t s = 0; s < wf.slices(); ++s) {
     const std::size_t s0 = wf.sliceStart[s];
-    for (std::size_t k = 0; k < n; ++k) in[k] = w[k] * x[s0 + k];
+    for (std::size_t k = 0; k < n; ++k) in[k] = w[k] * finiteOrZero(x[s0 + k]);
     plan.execute();
     double* a = wf.amplitude.data() + s * nb;
     for (std::size_t k = 0; k < nb; ++k) a[k] = std::abs(out[k]) * scale;
@@ -166,7 +169,8 @@ Waterfall computeFullSpectrumWaterfall(std::span<const double> x, std::span<cons
   const double scale = 1e6 / wsum;
   for (std::size_t s = 0; s < wf.slices(); ++s) {
     const std::size_t s0 = wf.sliceStart[s];
-    for (std::size_t k = 0; k < n; ++k) in[k] = {w[k] * x[s0 + k], w[k] * y[s0 + k]};
+    for (std::size_t k = 0; k < n; ++k)
+      in[k] = {w[k] * finiteOrZero(x[s0 + k]), w[k] * finiteOrZero(y[s0 + k])};
     plan.execute();
     double* a = wf.amplitude.data() + s * n;
     for (std::size_t j = 0; j < n; ++j) {

@@ -21,6 +21,7 @@
 //
 // Amplitude [um] reads a sinusoid's amplitude: bins are divided by the window's coherent
 // gain sum(w) (x2 for the one-sided spectrum of a real signal, not at DC and Nyquist).
+// Non-finite samples (a run that failed on NaN) count as 0.
 // Full spectrum: the complex signal x + i y, forward transform; a circular orbit
 // x + i y = A exp(+i w t) (whirl from +x towards +y, the rotation sense) appears at +w with
 // amplitude A, a backward one at -w. An elliptic orbit splits into its forward and backward

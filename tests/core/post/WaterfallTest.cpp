@@ -197,3 +197,27 @@ TEST(Waterfall, RunUpFromStandstillGetsAFiniteWindow) {
 
 }  // namespace
 }  // namespace rotorsim
+
+namespace rotorsim {
+namespace {
+
+TEST(Waterfall, NaNTailOfAFailedRunStaysLocal) {
+  // Samples after a failure are NaN: slices before it are unchanged, the others finite.
+  const double fs = 10000.0;
+  const auto f = linearRamp(333.0, 900.0, 1.0, fs);
+  std::vector<double> x(f.size());
+  for (std::size_t k = 0; k < x.size(); ++k) x[k] = 1e-6 * std::cos(0.3 * k);
+  const Waterfall clean = computeWaterfall(x, f, fs);
+  for (std::size_t k = 8000; k < x.size(); ++k) x[k] = std::nan("");
+  const Waterfall failed = computeWaterfall(x, f, fs);
+  for (std::size_t s = 0; s < failed.slices(); ++s) {
+    const bool before = failed.sliceStart[s] + failed.window.length <= 8000;
+    for (std::size_t b = 0; b < failed.bins(); ++b) {
+      ASSERT_TRUE(std::isfinite(failed.slice(s)[b]));
+      if (before) ASSERT_EQ(failed.slice(s)[b], clean.slice(s)[b]);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rotorsim
