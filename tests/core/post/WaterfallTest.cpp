@@ -214,7 +214,9 @@ TEST(Waterfall, NaNTailOfAFailedRunStaysLocal) {
     const bool before = failed.sliceStart[s] + failed.window.length <= 8000;
     for (std::size_t b = 0; b < failed.bins(); ++b) {
       ASSERT_TRUE(std::isfinite(failed.slice(s)[b]));
-      if (before) ASSERT_EQ(failed.slice(s)[b], clean.slice(s)[b]);
+      if (before) {
+        ASSERT_EQ(failed.slice(s)[b], clean.slice(s)[b]);
+      }
     }
   }
 }
