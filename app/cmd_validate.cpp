@@ -1,0 +1,186 @@
+// `rotorsim validate journal`: the paper's validation case (Sect. 2.4, Eq. 14-16, Table 4,
+// MODEL.md §7): a rigid journal under the load cycle of an engine main bearing, integrated
+// over N load cycles for each cavitation model. Writes DIR/journal_<model>.csv (T, X, Y,
+// eccentricity, p_max_Pa, h_min_m at fixed output times) and DIR/summary.json (maximum
+// eccentricity per cycle, two-phase against Elrod over cycle 3, integrator counters).
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "app/Commands.h"
+#include "core/InputError.h"
+#include "core/io/CsvWriter.h"
+#include "core/validation/JournalBenchmark.h"
+
+namespace rotorsim::app {
+
+namespace {
+
+struct JournalOptions {
+  std::vector<std::string> models;
+  int cycles = 5;
+  std::string grid = "128x16";
+  std::string out = "validation";
+  std::string start = "flooded";
+  std::string integrator = "ros2";
+  double rtol = 1e-4;
+  int samples = 200;
+};
+
+JournalBenchmarkSpec baseSpec(const JournalOptions& o) {
+  JournalBenchmarkSpec s;
+  int nphi = 0, nz = 0;
+  char extra = 0;
+  if (std::sscanf(o.grid.c_str(), "%dx%d%c", &nphi, &nz, &extra) != 2 || nphi < 16 || nphi > 4096 || nz < 4 ||
+      nz > 1024 || nz % 2 != 0)
+    throw InputError("validate journal: --grid = " + o.grid +
+                     ": must be NPHIxNZ with 16 <= NPHI <= 4096 and NZ even, 4 <= NZ <= 1024");
+  s.cellsCircumferential = nphi;
+  s.cellsAxial = nz;
+  if (o.cycles < 1 || o.cycles > 1000)
+    throw InputError("validate journal: --cycles = " + std::to_string(o.cycles) + ": must be in [1, 1000]");
+  s.cycles = o.cycles;
+  if (o.samples < 100 || o.samples > 100000)
+    throw InputError("validate journal: --samples = " + std::to_string(o.samples) + ": must be in [100, 100000]");
+  s.samplesPerCycle = o.samples;
+  if (o.start == "flooded") s.start = JournalStart::Flooded;
+  else if (o.start == "stationary") s.start = JournalStart::Stationary;
+  else throw InputError("validate journal: --start = " + o.start + ": must be flooded or stationary");
+  if (!parseIntegratorMethod(o.integrator, s.method))
+    throw InputError("validate journal: --integrator = " + o.integrator + ": must be ros2 or cvode");
+  if (!integratorMethodAvailable(s.method))
+    throw InputError("validate journal: --integrator = " + o.integrator +
+                     ": not in this build (CVODE needs ROTORSIM_WITH_SUNDIALS); use ros2");
+  if (!(o.rtol >= 1e-10 && o.rtol <= 1e-1))
+    throw InputError("validate journal: --rtol = " + std::to_string(o.rtol) + ": must be in [1e-10, 0.1]");
+  s.integrator.relativeTolerance = o.rtol;
+  return s;
+}
+
+std::vector<CavitationModel> parseModels(const JournalOptions& o) {
+  std::vector<std::string> names = o.models;
+  if (names.empty()) names = {"two-phase", "elrod", "half-sommerfeld"};
+  std::vector<CavitationModel> v;
+  for (const std::string& n : names) {
+    CavitationModel m;
+    if (!parseCavitationModel(n, m) || m == CavitationModel::ShortBearing)
+      throw InputError("validate journal: --model = " + n + ": must be one of two-phase, elrod, half-sommerfeld");
+    bool dup = false;
+    for (CavitationModel e : v) dup = dup || e == m;
+    if (!dup) v.push_back(m);
+  }
+  return v;
+}
+
+void prepareOutput(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::string probe = dir + "/summary.json";
+  std::ofstream f(probe, std::ios::app);
+  if (ec || !f) throw InputError("validate journal: --out = " + dir + ": cannot create or write to this directory");
+}
+
+int runJournal(const JournalOptions& o) {
+  const JournalBenchmarkSpec base = baseSpec(o);
+  const std::vector<CavitationModel> models = parseModels(o);
+  prepareOutput(o.out);
+  const bool tty = isatty(fileno(stderr));
+  const JournalScales k = journalScales(base);
+
+  nlohmann::json summary;
+  summary["case"] = "journal bearing under an engine main-bearing load cycle (paper Sect. 2.4, Ausas et al. 2009)";
+  summary["scales"] = {{"clearance_m", k.clearance},      {"length_m", k.length},  {"velocity_m_s", k.velocity},
+                       {"pressure_Pa", k.pressure},       {"force_N", k.force},    {"time_s", k.time},
+                       {"dimensionless_mass", k.mass}};
+  summary["grid"] = o.grid;
+  summary["cycles"] = base.cycles;
+  summary["start"] = o.start;
+  summary["integrator"] = o.integrator;
+  summary["relative_tolerance"] = o.rtol;
+  std::map<CavitationModel, JournalBenchmarkResult> results;
+  for (CavitationModel m : models) {
+    JournalBenchmarkSpec spec = base;
+    spec.model = m;
+    const char* name = cavitationModelName(m);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto progress = [&](double T) {
+      if (tty && std::fmod(T * spec.samplesPerCycle, 10.0) < 0.5)
+        std::fprintf(stderr, "\rrotorsim validate journal: %-16s T = %6.2f of %d", name, T, spec.cycles);
+    };
+    JournalBenchmarkResult r = runJournalBenchmark(spec, progress);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::fprintf(stderr, "%srotorsim validate journal: %-16s %d cycles, %ld steps (%ld rejected), %ld film solves, %.1f s\n",
+                 tty ? "\r" : "", name, spec.cycles, r.statistics.steps, r.statistics.rejectedSteps, r.filmSolves, wall);
+    {
+      CsvWriter csv(o.out + "/journal_" + name + ".csv", {"T", "X", "Y", "eccentricity", "p_max_Pa", "h_min_m"});
+      for (const JournalSample& s : r.samples) {
+        const double row[] = {s.T, s.X, s.Y, s.eccentricity, s.maxPressure, s.minGap};
+        csv.writeRow(row);
+      }
+    }
+    nlohmann::json j;
+    j["max_eccentricity_per_cycle"] = r.maxEccentricityPerCycle;
+    j["steps"] = r.statistics.steps;
+    j["rejected_steps"] = r.statistics.rejectedSteps;
+    j["rhs_evaluations"] = r.statistics.rhsEvaluations;
+    j["jacobian_evaluations"] = r.statistics.jacobianEvaluations;
+    j["film_solves"] = r.filmSolves;
+    j["film_not_converged"] = r.filmNonConverged;
+    j["wall_time_s"] = wall;
+    if (base.cycles >= 2)
+      j["cycle_repeat_difference_last"] = cycleRepeatDifference(r.samples, spec.samplesPerCycle, spec.cycles);
+    summary["models"][name] = j;
+    results.emplace(m, std::move(r));
+  }
+  const auto tp = results.find(CavitationModel::TwoPhase), el = results.find(CavitationModel::Elrod);
+  if (tp != results.end() && el != results.end() && base.cycles >= 3)
+    summary["max_relative_difference_cycle3"] =
+        maxRelativeEccentricityDifference(tp->second.samples, el->second.samples, 3);
+  else
+    summary["max_relative_difference_cycle3"] = nullptr;
+  summary["paper_max_relative_difference_cycle3"] = 0.064;
+  std::ofstream f(o.out + "/summary.json");
+  f << summary.dump(2) << "\n";
+  if (!f) throw InputError("validate journal: --out = " + o.out + ": cannot write summary.json");
+  std::printf("%s\n", summary.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void registerValidateCommand(CLI::App& app, CommandAction& run) {
+  CLI::App* v = app.add_subcommand("validate", "Validation cases against published results");
+  v->require_subcommand(1);
+  auto o = std::make_shared<JournalOptions>();
+  CLI::App* c = v->add_subcommand(
+      "journal",
+      "Paper Sect. 2.4: rigid journal (3.21 kg) in a grooved journal bearing (d = 25 mm, c = 20 um, "
+      "4000 rpm) under an engine main-bearing load cycle; writes OUT/journal_<model>.csv and OUT/summary.json");
+  c->add_option("--model", o->models,
+                "Cavitation model, repeatable: two-phase, elrod, half-sommerfeld (default: all three)");
+  c->add_option("--cycles", o->cycles, "Load cycles to integrate (one per revolution, 15 ms) [-]")
+      ->capture_default_str();
+  c->add_option("--grid", o->grid, "Film grid NPHIxNZ: cells around the circumference x along the whole width "
+                                   "(NZ even, groove at the mid-plane)")
+      ->capture_default_str();
+  c->add_option("--out", o->out, "Output directory")->capture_default_str();
+  c->add_option("--start", o->start, "Initial film: flooded (the benchmark's) or stationary (the paper's)")
+      ->capture_default_str();
+  c->add_option("--integrator", o->integrator, "Time integrator: ros2 (Rosenbrock-W) or cvode (SUNDIALS BDF)")
+      ->capture_default_str();
+  c->add_option("--rtol", o->rtol, "Relative tolerance of the time integrator's error control [-]")
+      ->capture_default_str();
+  c->add_option("--samples", o->samples, "Output rows per load cycle [-]")->capture_default_str();
+  c->callback([o, &run] { run = [o] { return runJournal(*o); }; });
+}
+
+}  // namespace rotorsim::app

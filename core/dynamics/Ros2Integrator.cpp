@@ -1,0 +1,176 @@
+#include "core/dynamics/Ros2Integrator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+namespace rotorsim {
+
+namespace {
+const double kGamma = 1.0 + 1.0 / std::sqrt(2.0);
+// Step-size controller (Hairer & Wanner, Solving ODEs II, Sect. IV.8): safety 0.9, growth
+// at most 5x, shrink at most 5x per step; exponent 1/(q+1) with q = 1 the embedded order.
+constexpr double kSafety = 0.9, kMaxGrowth = 5.0, kMinShrink = 0.2;
+// Relative increment of the finite-difference Jacobian. Larger than sqrt(machine eps):
+// a film force is the result of a Newton iteration stopped at a tolerance, and the
+// increment must change it by more than that tolerance.
+constexpr double kJacobianIncrement = 1e-6;
+}  // namespace
+
+Ros2Integrator::Ros2Integrator(OdeSystem& system, const IntegratorOptions& options)
+    : system_(system), options_(options) {
+  n_ = system.dimension();
+  if (n_ <= 0) throw std::invalid_argument("ros2: system dimension must be > 0");
+  if (!(options.relativeTolerance > 0)) throw std::invalid_argument("ros2: relative tolerance must be > 0");
+  if (!options.absoluteTolerances.empty() && static_cast<int>(options.absoluteTolerances.size()) != n_)
+    throw std::invalid_argument("ros2: absoluteTolerances needs one entry per component");
+  for (auto* v : {&y_, &f0_, &f2_, &fJac_, &k1_, &k2_, &yStage_, &yNew_, &err_, &atol_}) v->setZero(n_);
+  for (int i = 0; i < n_; ++i)
+    atol_[i] = options.absoluteTolerances.empty() ? options.absoluteTolerance : options.absoluteTolerances[i];
+  for (int i = 0; i < n_; ++i)
+    if (!(atol_[i] > 0)) throw std::invalid_argument("ros2: absolute tolerances must be > 0");
+  jac_.setZero(n_, n_);
+  w_.setZero(n_, n_);
+  lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_);
+}
+
+void Ros2Integrator::initialize(double t0, std::span<const double> y0) {
+  if (static_cast<int>(y0.size()) != n_) throw std::invalid_argument("ros2: initial state has the wrong size");
+  t_ = t0;
+  for (int i = 0; i < n_; ++i) y_[i] = y0[i];
+  h_ = 0.0;
+  f0Valid_ = false;
+  jacobianAge_ = -1;
+  stats_ = {};
+}
+
+bool Ros2Integrator::evaluate(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
+  ++stats_.rhsEvaluations;
+  const bool ok = system_.rhs(t, {y.data(), static_cast<size_t>(n_)}, {f.data(), static_cast<size_t>(n_)});
+  if (ok && !f.allFinite()) return false;
+  if (!ok) ++stats_.failedRhs;
+  return ok;
+}
+
+bool Ros2Integrator::computeJacobian(double t) {
+  // Forward differences, one column per component, about (t, y_n). t is the end of the
+  // step about to be taken, not t_n: a film's right-hand side at t_n is the limit of a
+  // zero-length film step (fraction frozen), whereas at t_n + h it responds the way the
+  // step will see it. Any matrix keeps ROS2's order; this one keeps it stable too.
+  if (!evaluate(t, y_, fJac_)) return false;
+  yStage_ = y_;
+  for (int j = 0; j < n_; ++j) {
+    const double scale = std::max(std::abs(y_[j]), atol_[j] / options_.relativeTolerance);
+    const double dy = kJacobianIncrement * scale;
+    yStage_[j] = y_[j] + dy;
+    if (!evaluate(t, yStage_, f2_)) {
+      yStage_[j] = y_[j] - dy;  // e.g. a gap that closes on one side: try the other
+      if (!evaluate(t, yStage_, f2_)) return false;
+      jac_.col(j) = (fJac_ - f2_) / dy;
+    } else {
+      jac_.col(j) = (f2_ - fJac_) / dy;
+    }
+    yStage_[j] = y_[j];
+  }
+  ++stats_.jacobianEvaluations;
+  jacobianAge_ = 0;
+  return true;
+}
+
+double Ros2Integrator::errorNorm() const {
+  double sum = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double w = atol_[i] + options_.relativeTolerance * std::max(std::abs(y_[i]), std::abs(yNew_[i]));
+    const double e = err_[i] / w;
+    sum += e * e;
+  }
+  return std::sqrt(sum / n_);
+}
+
+double Ros2Integrator::initialStep() {
+  if (options_.initialStep > 0) return options_.initialStep;
+  // Hairer, Norsett & Wanner, Solving ODEs I, Sect. II.4: h0 = 0.01 |y0| / |f0| in the
+  // weighted norm, so the first explicit-Euler increment is about 1 % of the state.
+  double d0 = 0.0, d1 = 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double w = atol_[i] + options_.relativeTolerance * std::abs(y_[i]);
+    d0 += (y_[i] / w) * (y_[i] / w);
+    d1 += (f0_[i] / w) * (f0_[i] / w);
+  }
+  d0 = std::sqrt(d0 / n_);
+  d1 = std::sqrt(d1 / n_);
+  return (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+}
+
+void Ros2Integrator::advanceTo(double tOut) {
+  if (!(tOut > t_)) throw std::invalid_argument("ros2: output time must be after the current time");
+  const double span = std::max(std::abs(tOut), 1.0);
+  const double minStep = options_.minStep > 0 ? options_.minStep : 1e-14 * span;
+  while (t_ < tOut) {
+    if (!f0Valid_) {
+      if (!evaluate(t_, y_, f0_))
+        throw IntegrationError(fmt::format("ros2: right-hand side fails at the accepted state t = {:.6g}", t_));
+      f0Valid_ = true;
+    }
+    if (h_ <= 0.0) h_ = initialStep();
+    if (options_.maxStep > 0) h_ = std::min(h_, options_.maxStep);
+    // Cut the step at tOut; a cut of less than 1e-10 of a step would leave a sliver.
+    double h = h_;
+    bool cut = false;
+    if (t_ + h >= tOut - 1e-10 * h) {
+      h = tOut - t_;
+      cut = true;
+    }
+    if (jacobianAge_ < 0 || jacobianAge_ >= options_.jacobianReuse) {
+      if (!computeJacobian(t_ + h)) {
+        // Treated like a failed stage: a shorter step.
+        ++stats_.rejectedSteps;
+        h_ = 0.25 * h;
+        if (h_ < minStep)
+          throw IntegrationError(fmt::format("ros2: Jacobian fails at t = {:.6g} for every step size", t_));
+        continue;
+      }
+    }
+    w_ = -kGamma * h * jac_;
+    w_.diagonal().array() += 1.0;
+    lu_.compute(w_);
+    k1_ = lu_.solve(f0_);
+    yStage_ = y_ + h * k1_;
+    bool ok = evaluate(t_ + h, yStage_, f2_);
+    double errNorm = std::numeric_limits<double>::infinity();
+    if (ok) {
+      f2_ -= 2.0 * k1_;
+      k2_ = lu_.solve(f2_);
+      yNew_ = y_ + (1.5 * h) * k1_ + (0.5 * h) * k2_;
+      err_ = (0.5 * h) * (k1_ + k2_);
+      errNorm = errorNorm();
+      ok = std::isfinite(errNorm);
+    }
+    if (ok && errNorm <= 1.0) {
+      t_ = cut ? tOut : t_ + h;
+      y_ = yNew_;
+      ++stats_.steps;
+      stats_.lastStep = h;
+      if (jacobianAge_ >= 0) ++jacobianAge_;
+      f0Valid_ = false;
+      system_.onAccepted(t_, {y_.data(), static_cast<size_t>(n_)}, h);
+      const double factor = errNorm > 0 ? std::clamp(kSafety / std::sqrt(errNorm), kMinShrink, kMaxGrowth)
+                                        : kMaxGrowth;
+      // After a step cut at tOut keep the larger of the old proposal and the new one.
+      h_ = cut ? std::max(h_, h * factor) : h * factor;
+      if (stats_.steps >= options_.maxSteps)
+        throw IntegrationError(fmt::format("ros2: more than {} steps before t = {:.6g}", options_.maxSteps, tOut));
+    } else {
+      ++stats_.rejectedSteps;
+      const double factor = ok ? std::clamp(kSafety / std::sqrt(errNorm), kMinShrink, 1.0) : 0.25;
+      h_ = h * factor;
+      if (jacobianAge_ > 0) jacobianAge_ = -1;  // a stale Jacobian may be why: refresh it
+      if (h_ < minStep)
+        throw IntegrationError(fmt::format("ros2: step size {:.3g} below the minimum at t = {:.6g}{}", h_, t_,
+                                           ok ? "" : " (right-hand side fails)"));
+    }
+  }
+}
+
+}  // namespace rotorsim

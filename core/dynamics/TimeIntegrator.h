@@ -1,0 +1,51 @@
+#pragma once
+// Adaptive time integration of an OdeSystem, with error control. One interface, two
+// methods: rotorsim's own Rosenbrock-W method (Ros2Integrator, always built) and SUNDIALS
+// CVODE's variable-order BDF (CvodeIntegrator, built when ROTORSIM_WITH_SUNDIALS is set).
+// Both call OdeSystem::onAccepted once per accepted step, so a film's history advances with
+// accepted steps only.
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "core/dynamics/IntegratorOptions.h"
+#include "core/dynamics/OdeSystem.h"
+
+namespace rotorsim {
+
+// The integrator could not continue (step size underflow, too many steps, rhs failing at
+// every step size). Not an InputError: the input was valid, the integration failed.
+struct IntegrationError : std::runtime_error {
+  explicit IntegrationError(const std::string& m) : std::runtime_error(m) {}
+};
+
+enum class IntegratorMethod {
+  Rosenbrock2,  // ROS2 (Verwer et al. 1999), L-stable, order 2 with any Jacobian (W-method)
+  CvodeBdf      // SUNDIALS CVODE, BDF orders 1-5, Newton with a dense difference-quotient Jacobian
+};
+
+const char* integratorMethodName(IntegratorMethod m);
+// "ros2" or "cvode"; false if unknown.
+bool parseIntegratorMethod(const std::string& name, IntegratorMethod& out);
+// CVODE is available only in builds that link SUNDIALS.
+bool integratorMethodAvailable(IntegratorMethod m);
+
+class TimeIntegrator {
+ public:
+  virtual ~TimeIntegrator() = default;
+  // Sets the initial state; does not call the system's onAccepted.
+  virtual void initialize(double t0, std::span<const double> y0) = 0;
+  // Integrates to exactly tOut (> time()): the step that would pass it is cut to end there,
+  // so callers get output at fixed times without interpolating the film's history.
+  virtual void advanceTo(double tOut) = 0;
+  virtual double time() const = 0;
+  virtual std::span<const double> state() const = 0;
+  virtual const IntegratorStatistics& statistics() const = 0;
+};
+
+// Throws std::invalid_argument for a method this build does not have.
+std::unique_ptr<TimeIntegrator> makeTimeIntegrator(IntegratorMethod method, OdeSystem& system,
+                                                   const IntegratorOptions& options);
+
+}  // namespace rotorsim

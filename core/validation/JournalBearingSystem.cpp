@@ -1,0 +1,81 @@
+#include "core/validation/JournalBearingSystem.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rotorsim {
+
+namespace {
+// A film step shorter than this (in load cycles) is the frozen-fraction limit dt -> 0:
+// the time term h (F - F_old) / dt pins F to the history. Far below any step the
+// integrator takes (its minimum is 1e-14 of the run) only where it matters: at T_a itself.
+constexpr double kFrozenStep = 1e-12;
+// Beyond this eccentricity the gap closes at some angle: no film solve.
+constexpr double kMaxEccentricity = 0.999;
+}  // namespace
+
+JournalBearingSystem::JournalBearingSystem(const JournalBenchmarkSpec& spec)
+    : scales_(journalScales(spec)), solver_(journalFilmSpec(spec)) {}
+
+FilmKinematics JournalBearingSystem::kinematics(std::span<const double> y) const {
+  FilmKinematics k;
+  const double c = scales_.clearance, v = c / scales_.time;
+  k.innerPosition = {-c * y[0], -c * y[1]};
+  k.innerVelocity = {-v * y[2], -v * y[3]};
+  k.innerSpin = scales_.omega;
+  return k;
+}
+
+LoadVector JournalBearingSystem::filmForce(const FilmResult& r) const {
+  // Solver frame -> benchmark frame: the benchmark's axes point against the solver's
+  // (e = -c X), so the force component along +X is -F_x.
+  return {-r.forceOnInner.x / scales_.force, -r.forceOnInner.y / scales_.force};
+}
+
+void JournalBearingSystem::start(double T0, std::span<const double> y0, JournalStart how) {
+  const FilmKinematics k = kinematics(y0);
+  if (how == JournalStart::Stationary) {
+    accepted_ = solver_.solveStationary(k);  // sets the history to the stationary film
+  } else {
+    solver_.resetToFlooded();
+    accepted_ = solver_.step(k, kFrozenStep * scales_.time);  // flooded, F pinned at 1
+  }
+  ++filmSolves_;
+  if (!accepted_.converged) ++nonConverged_;
+  lastAcceptedTime_ = T0;
+  std::copy(y0.begin(), y0.end(), acceptedState_.begin());
+  acceptedForce_ = filmForce(accepted_);
+}
+
+bool JournalBearingSystem::rhs(double T, std::span<const double> y, std::span<double> ydot) {
+  if (std::hypot(y[0], y[1]) >= kMaxEccentricity) return false;
+  const double dT = T - lastAcceptedTime_;
+  LoadVector f;
+  if (dT <= kFrozenStep && std::equal(y.begin(), y.end(), acceptedState_.begin())) {
+    f = acceptedForce_;  // the accepted solve: same state, same history
+  } else {
+    const FilmResult& r = solver_.step(kinematics(y), std::max(dT, kFrozenStep) * scales_.time);
+    ++filmSolves_;
+    if (!r.converged) return false;
+    f = filmForce(r);
+  }
+  const LoadVector w = journalLoad(T);
+  const double M = scales_.mass;
+  ydot[0] = y[2];
+  ydot[1] = y[3];
+  ydot[2] = (w.x + f.x) / M;  // load and film force, both on the journal, benchmark frame
+  ydot[3] = (w.y + f.y) / M;
+  return true;
+}
+
+void JournalBearingSystem::onAccepted(double T, std::span<const double> y, double dT) {
+  accepted_ = solver_.step(kinematics(y), dT * scales_.time);
+  ++filmSolves_;
+  if (!accepted_.converged) ++nonConverged_;
+  solver_.acceptStep();
+  lastAcceptedTime_ = T;
+  std::copy(y.begin(), y.end(), acceptedState_.begin());
+  acceptedForce_ = filmForce(accepted_);
+}
+
+}  // namespace rotorsim
