@@ -12,5 +12,6 @@ using CommandAction = std::function<int()>;
 void registerFilmCommand(CLI::App& app, CommandAction& run);
 void registerModelCommand(CLI::App& app, CommandAction& run);
 void registerModesCommand(CLI::App& app, CommandAction& run);
+void registerValidateCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace rotorsim::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   rotorsim::app::registerFilmCommand(app, run);
   rotorsim::app::registerModelCommand(app, run);
   rotorsim::app::registerModesCommand(app, run);
+  rotorsim::app::registerValidateCommand(app, run);
 
   try {
     app.parse(argc, argv);
