@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace rotorsim {
 
@@ -54,6 +55,8 @@ std::vector<DampedMode> dampedModes(const LinearRotorSystem& sys, int maxModes, 
   // the usual [0 I; -M^-1 K, -M^-1 D] whose two blocks have the same scale, so the QR
   // iteration's error (~ eps |A|) stays at ~eps w_max instead of eps w_max^2.
   const Eigen::LLT<Eigen::MatrixXd> llt(sys.mass);
+  if (llt.info() != Eigen::Success)
+    throw std::invalid_argument("dampedModes: the mass matrix is not positive definite (a DOF without mass?)");
   const Eigen::MatrixXd Linv = llt.matrixL().solve(Eigen::MatrixXd::Identity(n, n));
   const Eigen::MatrixXd Kt = Linv * sys.stiffness * Linv.transpose();
   const Eigen::MatrixXd Dt = Linv * sys.damping * Linv.transpose();
