@@ -122,5 +122,79 @@ TEST(FilmCoefficients, FloatingRingSpeedNearPetroffAtLightLoad) {
   EXPECT_LT(fc.ringMass, 6.0e-3);
 }
 
+TEST(FilmCoefficients, FloatingRingFilmsMatchOcvirkAtRingEquilibrium) {
+  // Each film of a floating ring is a short bearing whose Couette term carries the sum of
+  // its surface speeds (inner film: Omega + w_R, outer film: w_R, housing still), so the
+  // closed form above applies to each with w = that sum (Ocvirk & DuBois 1952; Reynolds'
+  // equation depends on u_inner + u_outer only). The equilibrium must balance: inner film
+  // carries the journal load, outer film that load plus the ring's weight.
+  RotorModel m;
+  m.gravity = 9.81;
+  m.totalMass = 1.0;
+  RotorBearingStation st;
+  st.name = "ring";
+  st.type = SupportType::FloatingRing;
+  st.journalDiameter = 7.5e-3;
+  st.film.innerClearance = 8.5e-6;
+  st.film.innerLength = 5e-3;
+  st.film.outerClearance = 30e-6;
+  st.film.outerLength = 8e-3;
+  st.film.ringOuterDiameter = 12.93e-3;
+  st.film.ringWidth = 8e-3;
+  st.film.holeCount = 0;
+  st.staticForceY = 150.0;  // [N]: a heavy load, so both films sit well off-centre
+  m.bearings = {st};
+  FilmLinearisationOptions o;
+  o.model = CavitationModel::ShortBearing;
+  o.cellsCircumferential = 2048;
+  o.cellsAxial = 4;
+  const double W = 2 * pi * 500.0;
+  const FilmBearingCoefficients fc = linearisedFilmCoefficients(m, 0, W, o);
+  const double mu = OilModel(st.film.oil).dynamicViscosity(st.film.supplyTemperature);
+  const ShortBearing in{mu, 3.75e-3, 5e-3, 8.5e-6, W + fc.ringSpeed};
+  const ShortBearing out{mu, 12.93e-3 / 2, 8e-3, 30e-6, fc.ringSpeed};
+  const Eigen::Vector2d ei(fc.innerEccentricityX, fc.innerEccentricityY);
+  const Eigen::Vector2d eo(fc.ringEccentricityX, fc.ringEccentricityY);
+  const Eigen::Vector2d Fi = in.force(ei, Eigen::Vector2d::Zero()), Fo = out.force(eo, Eigen::Vector2d::Zero());
+  EXPECT_GT(ei.norm() / 8.5e-6, 0.1) << ei.norm() / 8.5e-6;
+  EXPECT_GT(eo.norm() / 30e-6, 0.1) << eo.norm() / 30e-6;
+  EXPECT_NEAR(Fi.x() / 150.0, 0.0, 2e-3);
+  EXPECT_NEAR(Fi.y() / 150.0, 1.0, 2e-3);
+  const double ringWeight = fc.ringMass * 9.81;
+  EXPECT_NEAR(Fo.x() / (150.0 + ringWeight), 0.0, 2e-3);
+  EXPECT_NEAR(Fo.y() / (150.0 + ringWeight), 1.0, 2e-3);
+  EXPECT_GT(fc.ringSpeed, 0.05 * W);
+  EXPECT_LT(fc.ringSpeed, 0.6 * W);
+  auto check = [](const ShortBearing& sb, const Eigen::Vector2d& e, const Eigen::Matrix2d& K, const Eigen::Matrix2d& C,
+                  const char* film) {
+    Eigen::Matrix2d Kr, Cr;
+    const double h = 1e-6 * sb.c, hv = h * sb.w;
+    for (int j = 0; j < 2; ++j) {
+      Eigen::Vector2d d = Eigen::Vector2d::Zero();
+      d(j) = h;
+      Kr.col(j) = -(sb.force(e + d, Eigen::Vector2d::Zero()) - sb.force(e - d, Eigen::Vector2d::Zero())) / (2 * h);
+      d(j) = hv;
+      Cr.col(j) = -(sb.force(e, d) - sb.force(e, -d)) / (2 * hv);
+    }
+    EXPECT_LT((K - Kr).norm() / Kr.norm(), 2e-3) << film << "\n" << K << "\nvs\n" << Kr;
+    EXPECT_LT((C - Cr).norm() / Cr.norm(), 2e-3) << film << "\n" << C << "\nvs\n" << Cr;
+  };
+  // The ring speed balances the torques on the ring: inner film drives, outer film brakes
+  // (paper Sect. 2; MODEL.md section 2: J_R w_R' = M_inner - M_outer = 0 when steady).
+  ReynoldsSolver si(innerFilmSpec(m.bearings[0], o)), so(outerFilmSpec(m.bearings[0], o));
+  FilmKinematics ki, ko;
+  ki.innerSpin = W;
+  ki.outerSpin = fc.ringSpeed;
+  ki.outerPosition = {eo.x(), eo.y()};
+  ki.innerPosition = {eo.x() + ei.x(), eo.y() + ei.y()};
+  ko.innerSpin = fc.ringSpeed;
+  ko.innerPosition = {eo.x(), eo.y()};
+  const double drive = si.solveStationary(ki).torqueOnOuter, brake = so.solveStationary(ko).torqueOnInner;
+  EXPECT_GT(drive, 0.0);
+  EXPECT_NEAR((drive + brake) / drive, 0.0, 1e-6);
+  check(in, ei, fc.innerStiffness, fc.innerDamping, "inner film");
+  check(out, eo, fc.outerStiffness, fc.outerDamping, "outer film");
+}
+
 }  // namespace
 }  // namespace rotorsim
