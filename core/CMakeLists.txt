@@ -5,6 +5,8 @@ add_library(rotorsim_core STATIC ${CORE_SOURCES})
 target_include_directories(rotorsim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rotorsim_core PUBLIC Eigen3::Eigen fmt::fmt PkgConfig::TOMLPP nlohmann_json::nlohmann_json)
 target_compile_definitions(rotorsim_core PUBLIC ROTORSIM_VERSION="${PROJECT_VERSION}")
+# `omp simd` reductions in the film's band solver, without OpenMP threads or -ffast-math.
+target_compile_options(rotorsim_core PRIVATE -fopenmp-simd)
 
 # Run files (core/io/RunFile) use the HDF5 C API; the waterfall (core/post) uses FFTW3.
 find_package(HDF5 REQUIRED COMPONENTS C)

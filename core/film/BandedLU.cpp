@@ -15,7 +15,10 @@ void BandedLU::resize(int n, int kl, int ku) {
 
 void BandedLU::setZero() { std::fill(a_.begin(), a_.end(), 0.0); }
 
-bool BandedLU::factorize() {
+// The elimination's inner loop is an axpy over a contiguous row: it vectorises, and with
+// no fused multiply-add (-ffp-contract=off) every element rounds the same whatever the
+// vector width, so the AVX2 clone gives the same bits as the baseline.
+__attribute__((target_clones("avx2", "default"))) bool BandedLU::factorize() {
   for (int k = 0; k < n_; ++k) {
     float* rowK = &a_[static_cast<std::size_t>(k) * width_];
     const float pivot = rowK[kl_];
@@ -39,22 +42,26 @@ bool BandedLU::factorize() {
   return true;
 }
 
+// The substitutions are dot products along a row; `omp simd reduction` lets them
+// vectorise (a fixed summation order per build, so runs stay reproducible).
 void BandedLU::solve(double* b) const {
   // Forward: L y = b (unit lower).
   for (int r = 0; r < n_; ++r) {
-    const float* row = &a_[static_cast<std::size_t>(r) * width_];
+    const float* row = &a_[static_cast<std::size_t>(r) * width_] + kl_ - r;
     const int first = std::max(0, r - kl_);
-    double s = b[r];
-    for (int c = first; c < r; ++c) s -= row[c - r + kl_] * b[c];
-    b[r] = s;
+    double s = 0.0;
+#pragma omp simd reduction(+ : s)
+    for (int c = first; c < r; ++c) s += row[c] * b[c];
+    b[r] -= s;
   }
   // Backward: U x = y.
   for (int r = n_ - 1; r >= 0; --r) {
-    const float* row = &a_[static_cast<std::size_t>(r) * width_];
+    const float* row = &a_[static_cast<std::size_t>(r) * width_] + kl_ - r;
     const int last = std::min(n_ - 1, r + ku_);
-    double s = b[r];
-    for (int c = r + 1; c <= last; ++c) s -= row[c - r + kl_] * b[c];
-    b[r] = s / row[kl_];
+    double s = 0.0;
+#pragma omp simd reduction(+ : s)
+    for (int c = r + 1; c <= last; ++c) s += row[c] * b[c];
+    b[r] = (b[r] - s) / row[r];
   }
 }
 

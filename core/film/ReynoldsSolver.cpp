@@ -131,7 +131,7 @@ struct ReynoldsSolver::Impl {
       if (fullyHeld(cidx)) u[cidx] = heldUnknown(supply.pressure[cidx]);
   }
 
-  bool fullyHeld(int c) const { return supply.coverage[c] >= 1.0; }
+  bool fullyHeld(int c) const { return supply.kind[c] != SupplyKind::None; }
 
   double heldUnknown(double pressure) const {
     return spec.model == CavitationModel::Elrod ? pressure - spec.cavitationPressure
@@ -199,11 +199,9 @@ struct ReynoldsSolver::Impl {
     const double twelveEta = 12.0 * spec.viscosity;
     std::fill(netOutflow.begin(), netOutflow.end(), 0.0);
     if (withJacobian) jacobian.setZero();
-    // A partly covered supply cell weighs its flow balance by the uncovered share.
     auto addJ = [&](int rowCell, int colCell, double v) {
-      const double w = supply.coverage[rowCell];
-      if (w >= 1.0) return;
-      jacobian.at(rowOf[rowCell], rowOf[colCell]) += (1.0 - w) * v;
+      if (supply.kind[rowCell] != SupplyKind::None) return;
+      jacobian.at(rowOf[rowCell], rowOf[colCell]) += v;
     };
     const double Um = uMean;
     // Circumferential faces (periodic): Poiseuille + upwind Couette.
@@ -215,12 +213,14 @@ struct ReynoldsSolver::Impl {
       for (int j = 0; j < m; ++j) {
         const int P = g.cell(i, j), E = g.cell(iE, j);
         const double Fup = Um >= 0.0 ? F[P] : F[E];
-        const double Q = -gE * (p[E] - p[P]) + couette * Fup;
+        // At a supply feature's edge the conductance uses the true centre-edge distance.
+        const double gF = gE / supply.eastShare[P];
+        const double Q = -gF * (p[E] - p[P]) + couette * Fup;
         netOutflow[P] += Q;
         netOutflow[E] -= Q;
         if (withJacobian) {
-          const double dQdP = gE * dpdu[P] + (Um >= 0.0 ? couette * dFdu[P] : 0.0);
-          const double dQdE = -gE * dpdu[E] + (Um < 0.0 ? couette * dFdu[E] : 0.0);
+          const double dQdP = gF * dpdu[P] + (Um >= 0.0 ? couette * dFdu[P] : 0.0);
+          const double dQdE = -gF * dpdu[E] + (Um < 0.0 ? couette * dFdu[E] : 0.0);
           addJ(P, P, dQdP);
           addJ(P, E, dQdE);
           addJ(E, P, -dQdP);
@@ -236,14 +236,15 @@ struct ReynoldsSolver::Impl {
       const double gEdge = h3 * g.dx / (0.5 * g.dz);
       for (int j = 0; j + 1 < m; ++j) {
         const int P = g.cell(i, j), Nn = g.cell(i, j + 1);
-        const double Q = -gN * (p[Nn] - p[P]);
+        const double gF = gN / supply.northShare[P];
+        const double Q = -gF * (p[Nn] - p[P]);
         netOutflow[P] += Q;
         netOutflow[Nn] -= Q;
         if (withJacobian) {
-          addJ(P, P, gN * dpdu[P]);
-          addJ(P, Nn, -gN * dpdu[Nn]);
-          addJ(Nn, P, -gN * dpdu[P]);
-          addJ(Nn, Nn, gN * dpdu[Nn]);
+          addJ(P, P, gF * dpdu[P]);
+          addJ(P, Nn, -gF * dpdu[Nn]);
+          addJ(Nn, P, -gF * dpdu[P]);
+          addJ(Nn, Nn, gF * dpdu[Nn]);
         }
       }
       const int edges = g.symmetric ? 1 : 2;
@@ -261,10 +262,9 @@ struct ReynoldsSolver::Impl {
     }
     double worst = 0.0;
     for (int c = 0; c < g.solverCells(); ++c) {
-      const double w = supply.coverage[c];
-      if (w > 0.0) {
-        residual[c] = (1.0 - w) * netOutflow[c] + w * conductanceRef * (u[c] - heldUnknown(supply.pressure[c]));
-        if (withJacobian) jacobian.at(rowOf[c], rowOf[c]) += w * conductanceRef;
+      if (supply.kind[c] != SupplyKind::None) {
+        residual[c] = conductanceRef * (u[c] - heldUnknown(supply.pressure[c]));
+        if (withJacobian) jacobian.at(rowOf[c], rowOf[c]) = conductanceRef;
       } else {
         residual[c] = netOutflow[c];
       }
@@ -354,7 +354,7 @@ struct ReynoldsSolver::Impl {
         if (supply.kind[c] == SupplyKind::Groove) groove += netOutflow[c];
         if (supply.kind[c] == SupplyKind::Hole) hole += netOutflow[c];
         pMax = std::max(pMax, pc);
-        if (supply.coverage[c] < 0.5) fMin = std::min(fMin, F[c]);
+        if (supply.kind[c] == SupplyKind::None) fMin = std::min(fMin, F[c]);
       }
       const int edges = g.symmetric ? 1 : 2;
       for (int e = 0; e < edges; ++e) {
@@ -383,7 +383,7 @@ struct ReynoldsSolver::Impl {
         result.pressure[k] = reported(c);
         result.fraction[k] = F[c];
         result.gap[k] = hCentre[i];
-        result.supplyCell[k] = supply.coverage[c] >= 0.5;
+        result.supplyCell[k] = supply.kind[c] != SupplyKind::None;
       }
   }
 

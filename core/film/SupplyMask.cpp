@@ -8,6 +8,9 @@ namespace rotorsim {
 
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// A free cell's centre closer to an edge than this share of the spacing is treated as this
+// close: the conductance stays bounded (single-precision factors) at a negligible cost.
+constexpr double kMinShare = 0.05;
 
 double wrapAngle(double a) {  // to (-pi, pi]
   a = std::fmod(a, kTwoPi);
@@ -19,19 +22,8 @@ double wrapAngle(double a) {  // to (-pi, pi]
 int nearestColumn(const FilmGrid& g, double angle) {
   double a = std::fmod(angle, kTwoPi);
   if (a < 0) a += kTwoPi;
-  int i = static_cast<int>(std::floor(a / g.dphi));
+  const int i = static_cast<int>(std::floor(a / g.dphi));
   return ((i % g.columns) + g.columns) % g.columns;
-}
-
-void hold(SupplyMask& m, int cell, SupplyKind kind, double p, double coverage = 1.0) {
-  if (coverage <= m.coverage[cell]) return;  // the larger cover wins where features overlap
-  m.kind[cell] = kind;
-  m.pressure[cell] = p;
-  m.coverage[cell] = std::min(coverage, 1.0);
-}
-
-double overlap(double a0, double a1, double b0, double b1) {
-  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
 }
 
 // The solved cells next to the mid-plane: one when symmetric (the top solved cell), else
@@ -47,81 +39,129 @@ void forCentralCells(const FilmGrid& g, F&& f) {
     f(g.cellsAxial / 2);
   }
 }
+
+// A feature as a test "is this point inside" plus the distance to its edge along a line.
+// Marks held cells, then the edge shares of every face between a held and a free cell.
+// Only columns first .. first + count - 1 (wrapping) can hold the feature.
+template <class Inside, class EdgeEast, class EdgeNorth>
+bool markFeature(const FilmGrid& g, SupplyMask& m, SupplyKind kind, double p, Inside inside,
+                 EdgeEast eastEdge, EdgeNorth northEdge, int first = 0, int count = -1) {
+  if (count < 0 || count > g.columns) {
+    first = 0;
+    count = g.columns;
+  }
+  bool any = false;
+  for (int n = 0; n < count; ++n) {
+    const int i = (first + n) % g.columns;
+    for (int j = 0; j < g.solvedAxial; ++j)
+      if (inside(i, j)) {
+        m.kind[g.cell(i, j)] = kind;
+        m.pressure[g.cell(i, j)] = p;
+        any = true;
+      }
+  }
+  if (!any) return false;
+  // Faces from the column before the range to the last column of the range.
+  for (int n = -1; n < count; ++n) {
+    const int i = ((first + n) % g.columns + g.columns) % g.columns;
+    const int iE = (i + 1) % g.columns;
+    for (int j = 0; j < g.solvedAxial; ++j) {
+      const bool a = inside(i, j), b = inside(iE, j);
+      if (a != b) m.eastShare[g.cell(i, j)] = std::max(kMinShare, eastEdge(i, j, a));
+      if (j + 1 < g.solvedAxial && inside(i, j) != inside(i, j + 1))
+        m.northShare[g.cell(i, j)] = std::max(kMinShare, northEdge(i, j, inside(i, j)));
+    }
+  }
+  return true;
+}
 }  // namespace
 
 void markGrooves(const FilmSpec& spec, const FilmGrid& g, SupplyMask& m) {
-  m.kind.assign(g.solverCells(), SupplyKind::None);
-  m.pressure.assign(g.solverCells(), 0.0);
-  m.coverage.assign(g.solverCells(), 0.0);
+  const int n = g.solverCells();
+  m.kind.assign(n, SupplyKind::None);
+  m.pressure.assign(n, 0.0);
+  m.eastShare.assign(n, 1.0);
+  m.northShare.assign(n, 1.0);
   for (const CircumferentialGroove& groove : spec.supply.circumferentialGrooves) {
-    bool any = false;
-    for (int j = 0; j < g.solvedAxial; ++j) {
-      const double z = g.zCentre(j);
-      const double share = overlap(z - 0.5 * g.dz, z + 0.5 * g.dz, -0.5 * groove.width, 0.5 * groove.width) / g.dz;
-      if (share > 0.0) {
-        any = true;
-        for (int i = 0; i < g.columns; ++i) hold(m, g.cell(i, j), SupplyKind::Groove, groove.pressure, share);
-      }
-    }
-    if (!any)
+    const double half = 0.5 * groove.width;
+    auto inside = [&](int, int j) { return std::abs(g.zCentre(j)) <= half; };
+    auto east = [&](int, int, bool) { return 1.0; };
+    // Face between j and j+1: the edge at z = -half or +half, measured from the free cell.
+    auto north = [&](int, int j, bool lowerHeld) {
+      const double zFree = lowerHeld ? g.zCentre(j + 1) : g.zCentre(j);
+      const double zEdge = zFree < 0 ? -half : half;
+      return std::abs(zFree - zEdge) / g.dz;
+    };
+    if (!markFeature(g, m, SupplyKind::Groove, groove.pressure, inside, east, north))
       forCentralCells(g, [&](int j) {
-        for (int i = 0; i < g.columns; ++i) hold(m, g.cell(i, j), SupplyKind::Groove, groove.pressure);
+        for (int i = 0; i < g.columns; ++i) {
+          m.kind[g.cell(i, j)] = SupplyKind::Groove;
+          m.pressure[g.cell(i, j)] = groove.pressure;
+        }
       });
   }
   for (const AxialGroove& groove : spec.supply.axialGrooves) {
-    bool any = false;
-    for (int i = 0; i < g.columns; ++i) {
-      const double d = wrapAngle(g.phiCentre(i) - groove.angle);
-      const double share =
-          overlap(d - 0.5 * g.dphi, d + 0.5 * g.dphi, -0.5 * groove.angularWidth, 0.5 * groove.angularWidth) / g.dphi;
-      if (share > 0.0) {
-        any = true;
-        for (int j = 0; j < g.solvedAxial; ++j) hold(m, g.cell(i, j), SupplyKind::Groove, groove.pressure, share);
+    const double half = 0.5 * groove.angularWidth;
+    auto inside = [&](int i, int) { return std::abs(wrapAngle(g.phiCentre(i) - groove.angle)) <= half; };
+    auto east = [&](int i, int, bool westHeld) {
+      const int iFree = westHeld ? (i + 1) % g.columns : i;
+      const double d = wrapAngle(g.phiCentre(iFree) - groove.angle);
+      return (std::abs(d) - half) / g.dphi;
+    };
+    auto north = [&](int, int, bool) { return 1.0; };
+    if (!markFeature(g, m, SupplyKind::Groove, groove.pressure, inside, east, north)) {
+      const int i = nearestColumn(g, groove.angle);
+      for (int j = 0; j < g.solvedAxial; ++j) {
+        m.kind[g.cell(i, j)] = SupplyKind::Groove;
+        m.pressure[g.cell(i, j)] = groove.pressure;
       }
     }
-    if (!any) {
-      const int i = nearestColumn(g, groove.angle);
-      for (int j = 0; j < g.solvedAxial; ++j) hold(m, g.cell(i, j), SupplyKind::Groove, groove.pressure);
-    }
   }
+  m.grooveKind = m.kind;
+  m.groovePressure = m.pressure;
+  m.grooveEastShare = m.eastShare;
+  m.grooveNorthShare = m.northShare;
 }
 
 void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k, SupplyMask& m) {
-  // Clear the holes of the previous solve; grooves stay.
-  for (size_t c = 0; c < m.kind.size(); ++c)
-    if (m.kind[c] == SupplyKind::Hole) {
-      m.kind[c] = SupplyKind::None;
-      m.coverage[c] = 0.0;
-    }
-  constexpr int kSamples = 8;  // per direction, for the covered share of a cell
+  std::copy(m.grooveKind.begin(), m.grooveKind.end(), m.kind.begin());
+  std::copy(m.groovePressure.begin(), m.groovePressure.end(), m.pressure.begin());
+  std::copy(m.grooveEastShare.begin(), m.grooveEastShare.end(), m.eastShare.begin());
+  std::copy(m.grooveNorthShare.begin(), m.grooveNorthShare.end(), m.northShare.begin());
+  const double R = spec.radius;
   for (const SupplyHoles& holes : spec.supply.holes) {
     const double bodyAngle = holes.onOuterBody ? k.outerAngle : k.innerAngle;
     const double r = 0.5 * holes.diameter;
     for (int n = 0; n < holes.count; ++n) {
       const double centre = holes.firstAngle + bodyAngle + kTwoPi * n / holes.count;
-      bool any = false;
-      for (int i = 0; i < g.columns; ++i) {
-        const double x = spec.radius * wrapAngle(g.phiCentre(i) - centre);
-        if (std::abs(x) > r + g.dx) continue;
-        for (int j = 0; j < g.solvedAxial; ++j) {
-          const double z = g.zCentre(j);
-          if (std::abs(z) > r + g.dz) continue;
-          int inside = 0;
-          for (int a = 0; a < kSamples; ++a)
-            for (int b = 0; b < kSamples; ++b) {
-              const double xs = x + ((a + 0.5) / kSamples - 0.5) * g.dx;
-              const double zs = z + ((b + 0.5) / kSamples - 0.5) * g.dz;
-              inside += xs * xs + zs * zs <= r * r;
-            }
-          if (inside > 0) {
-            hold(m, g.cell(i, j), SupplyKind::Hole, holes.pressure, double(inside) / (kSamples * kSamples));
-            any = true;
-          }
-        }
-      }
-      if (!any) {
+      auto x = [&](int i) { return R * wrapAngle(g.phiCentre(i) - centre); };
+      auto inside = [&](int i, int j) {
+        const double xi = x(i), z = g.zCentre(j);
+        return std::abs(xi) <= r && xi * xi + z * z <= r * r;
+      };
+      // Along the line z = z_j the circle spans |x| <= sqrt(r^2 - z^2).
+      auto east = [&](int i, int j, bool westHeld) {
+        const int iFree = westHeld ? (i + 1) % g.columns : i;
+        const double z = g.zCentre(j);
+        const double xEdge = std::sqrt(std::max(0.0, r * r - z * z));
+        return (std::abs(x(iFree)) - xEdge) / g.dx;
+      };
+      auto north = [&](int i, int j, bool lowerHeld) {
+        const double zFree = lowerHeld ? g.zCentre(j + 1) : g.zCentre(j);
+        const double xi = x(i);
+        const double zEdge = std::sqrt(std::max(0.0, r * r - xi * xi));
+        return (std::abs(zFree) - zEdge) / g.dz;
+      };
+      // Columns within the hole's angular half-width (+1 for safety) of its centre.
+      const int reach = static_cast<int>(std::ceil(r / g.dx)) + 1;
+      const int first = nearestColumn(g, centre) - reach;
+      if (!markFeature(g, m, SupplyKind::Hole, holes.pressure, inside, east, north,
+                       (first % g.columns + g.columns) % g.columns, 2 * reach + 1)) {
         const int i = nearestColumn(g, centre);
-        forCentralCells(g, [&](int j) { hold(m, g.cell(i, j), SupplyKind::Hole, holes.pressure); });
+        forCentralCells(g, [&](int j) {
+          m.kind[g.cell(i, j)] = SupplyKind::Hole;
+          m.pressure[g.cell(i, j)] = holes.pressure;
+        });
       }
     }
   }

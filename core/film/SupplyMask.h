@@ -1,12 +1,14 @@
 #pragma once
-// Which solver cells a supply feature holds at its pressure: grooves are fixed in the
-// film's frame and marked once; holes turn with their body and are marked again for every
-// solve. Each cell gets the fraction of its area the feature covers: a fully covered cell is
-// held (Dirichlet), a partly covered one blends its flow balance with the held pressure in
-// proportion, so the supply's size does not jump from one grid to the next (a feature that
-// only holds whole cells makes the load converge erratically under refinement). A feature
-// that covers no cell at all still holds the nearest cell(s), so a coarse grid never loses
-// its supply.
+// Which solver cells a supply feature holds at its pressure, and where its edge lies.
+// Grooves are fixed in the film's frame and marked once; holes turn with their body and are
+// marked again for every solve. A cell whose centre lies inside a feature is held
+// (Dirichlet). Between a free cell and a held one, the feature's edge generally does not sit
+// on the cell face: the pressure-flow conductance of that face then uses the true distance
+// from the free cell's centre to the edge (a Shortley-Weller boundary), so the supply's
+// size is seen exactly on every grid and the load converges at second order instead of the
+// first (a feature made of whole cells makes the load converge erratically). A feature
+// that holds no cell centre at all still holds the nearest cell(s), so a coarse grid never
+// loses its supply.
 #include <vector>
 
 #include "core/film/FilmGrid.h"
@@ -20,7 +22,13 @@ enum class SupplyKind : unsigned char { None = 0, Groove = 1, Hole = 2 };
 struct SupplyMask {
   std::vector<SupplyKind> kind;  // per solver cell
   std::vector<double> pressure;  // held pressure [Pa, absolute] where kind != None
-  std::vector<double> coverage;  // covered share of the cell's area [0, 1]
+  // Per solver cell c = (i, j): for the face to (i+1, j) ("east") and to (i, j+1)
+  // ("north"), the distance from the free cell's centre to the feature's edge as a share
+  // of the centre spacing, in (0, 1]; 1 where the face is not a feature edge.
+  std::vector<double> eastShare, northShare;
+  // The grooves' part, kept so holes can be re-marked over it.
+  std::vector<SupplyKind> grooveKind;
+  std::vector<double> groovePressure, grooveEastShare, grooveNorthShare;
 };
 
 void markGrooves(const FilmSpec& spec, const FilmGrid& grid, SupplyMask& mask);

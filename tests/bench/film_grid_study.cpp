@@ -70,13 +70,14 @@ struct Loads {
   double eps05, eps08, whirlMean;
 };
 
-Loads loads(const Film& f, CavitationModel m, int nphi, int nz) {
+Loads loads(const Film& f, CavitationModel m, int nphi, int nz, bool withWhirl) {
   ReynoldsSolver s(makeSpec(f, m, nphi, nz));
   Loads out{};
   const FilmResult& a = s.solveStationary(at(f, 0.5, 0.0, 0.0));
   out.eps05 = std::hypot(a.forceOnInner.x, a.forceOnInner.y);
   const FilmResult& b = s.solveStationary(at(f, 0.8, 0.0, 0.0));
   out.eps08 = std::hypot(b.forceOnInner.x, b.forceOnInner.y);
+  if (!withWhirl) return out;
   // Whirl at eps = 0.6, 0.45 of the mean surface speed's frequency (an oil whirl), two
   // periods to settle, the third averaged.
   const double whirl = 0.45 * (f.innerHz + f.outerHz), period = 1.0 / whirl, dt = period / 200;
@@ -97,21 +98,26 @@ Loads loads(const Film& f, CavitationModel m, int nphi, int nz) {
 
 }  // namespace
 
-int main() {
-  const int grids[][2] = {{16, 4}, {32, 8}, {64, 16}, {128, 32}, {256, 64}};
+// With an argument N, also the stationary loads on the 512x128 grid (slow: minutes), so
+// that 128x32 can be judged against a grid 4x finer.
+int main(int argc, char**) {
+  const bool finest = argc > 1;
+  const int grids[][2] = {{16, 4}, {32, 8}, {64, 16}, {128, 32}, {256, 64}, {512, 128}};
+  const size_t levels = finest ? 6 : 5;
   for (const Film& f : kFilms) {
     for (CavitationModel m : {CavitationModel::TwoPhase, CavitationModel::HalfSommerfeld, CavitationModel::Elrod}) {
       std::vector<Loads> L;
-      for (auto& g : grids) L.push_back(loads(f, m, g[0], g[1]));
+      for (size_t i = 0; i < levels; ++i) L.push_back(loads(f, m, grids[i][0], grids[i][1], i < 5));
       std::printf("\n%s film, %s\n  grid       W(eps=0.5) [N]  W(eps=0.8) [N]  whirl mean [N]   max dev. from 4x finer\n",
                   f.name, cavitationModelName(m));
       for (size_t i = 0; i < L.size(); ++i) {
         std::printf("  %3dx%-3d  %14.4f  %14.4f  %14.4f", grids[i][0], grids[i][1], L[i].eps05, L[i].eps08, L[i].whirlMean);
         if (i + 2 < L.size()) {
           const Loads& F = L[i + 2];
-          const double dev = std::max({std::abs(L[i].eps05 / F.eps05 - 1), std::abs(L[i].eps08 / F.eps08 - 1),
-                                       std::abs(L[i].whirlMean / F.whirlMean - 1)});
-          std::printf("   %6.2f %%%s", 100 * dev, dev < 0.01 ? "  <- within 1 %" : "");
+          const double whirlDev = F.whirlMean > 0 ? std::abs(L[i].whirlMean / F.whirlMean - 1) : 0.0;
+          const double dev = std::max({std::abs(L[i].eps05 / F.eps05 - 1), std::abs(L[i].eps08 / F.eps08 - 1), whirlDev});
+          std::printf("   %6.2f %%%s%s", 100 * dev, F.whirlMean > 0 ? "" : " (stationary only)",
+                      dev < 0.01 ? "  <- within 1 %" : "");
         }
         std::printf("\n");
       }
