@@ -36,7 +36,7 @@ hid_t check(hid_t id, const char* what, const std::string& where) {
   if (id < 0) throw std::runtime_error(fmt::format("HDF5: {} failed for {}", what, where));
   return id;
 }
-void check(herr_t status, const char* what, const std::string& where, int) {
+void checkStatus(herr_t status, const char* what, const std::string& where) {
   if (status < 0) throw std::runtime_error(fmt::format("HDF5: {} failed for {}", what, where));
 }
 
@@ -53,9 +53,9 @@ struct Handle {
   Handle(const Handle&) = delete;
   Handle& operator=(const Handle&) = delete;
   ~Handle() {
-    if (id >= 0) H5Oclose_any(id);
+    if (id >= 0) closeAny(id);
   }
-  static void H5Oclose_any(hid_t h) {
+  static void closeAny(hid_t h) {
     switch (H5Iget_type(h)) {
       case H5I_FILE: H5Fclose(h); break;
       case H5I_GROUP: H5Gclose(h); break;
@@ -83,19 +83,19 @@ void writeStringAttr(hid_t loc, const char* name, const std::string& value) {
   Handle space(H5Screate(H5S_SCALAR));
   Handle attr(check(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate", name));
   const char* p = value.c_str();
-  check(H5Awrite(attr, type, &p), "H5Awrite", name, 0);
+  checkStatus(H5Awrite(attr, type, &p), "H5Awrite", name);
 }
 
 template <class T>
 void writeScalarAttr(hid_t loc, const char* name, hid_t type, T value) {
   if (H5Aexists(loc, name) > 0) {
     Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
-    check(H5Awrite(attr, type, &value), "H5Awrite", name, 0);
+    checkStatus(H5Awrite(attr, type, &value), "H5Awrite", name);
     return;
   }
   Handle space(H5Screate(H5S_SCALAR));
   Handle attr(check(H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "H5Acreate", name));
-  check(H5Awrite(attr, type, &value), "H5Awrite", name, 0);
+  checkStatus(H5Awrite(attr, type, &value), "H5Awrite", name);
 }
 
 std::string readStringAttr(hid_t loc, const char* name, const std::string& file) {
@@ -104,7 +104,7 @@ std::string readStringAttr(hid_t loc, const char* name, const std::string& file)
   Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
   Handle type = stringType();
   char* p = nullptr;
-  check(H5Aread(attr, type, &p), "H5Aread", name, 0);
+  checkStatus(H5Aread(attr, type, &p), "H5Aread", name);
   std::string s = p ? p : "";
   H5free_memory(p);
   return s;
@@ -115,7 +115,7 @@ double readDoubleAttr(hid_t loc, const char* name, const std::string& file) {
     throw InputError(fmt::format("{}: not a rotorsim run file (attribute '{}' missing)", file, name));
   Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
   double v = 0;
-  check(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), "H5Aread", name, 0);
+  checkStatus(H5Aread(attr, H5T_NATIVE_DOUBLE, &v), "H5Aread", name);
   return v;
 }
 
@@ -124,7 +124,7 @@ int readIntAttr(hid_t loc, const char* name, const std::string& file) {
     throw InputError(fmt::format("{}: not a rotorsim run file (attribute '{}' missing)", file, name));
   Handle attr(check(H5Aopen(loc, name, H5P_DEFAULT), "H5Aopen", name));
   int v = 0;
-  check(H5Aread(attr, H5T_NATIVE_INT, &v), "H5Aread", name, 0);
+  checkStatus(H5Aread(attr, H5T_NATIVE_INT, &v), "H5Aread", name);
   return v;
 }
 
@@ -137,7 +137,7 @@ void writeStringDataset(hid_t loc, const char* name, const std::vector<std::stri
   Handle space(scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr));
   Handle ds(check(H5Dcreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                   "H5Dcreate", name));
-  if (!ptrs.empty()) check(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "H5Dwrite", name, 0);
+  if (!ptrs.empty()) checkStatus(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "H5Dwrite", name);
 }
 
 std::vector<std::string> readStringDataset(hid_t loc, const char* name, const std::string& file) {
@@ -150,7 +150,7 @@ std::vector<std::string> readStringDataset(hid_t loc, const char* name, const st
   std::vector<std::string> out;
   if (ptrs.empty()) return out;
   Handle type = stringType();
-  check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "H5Dread", name, 0);
+  checkStatus(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()), "H5Dread", name);
   for (char* p : ptrs) out.emplace_back(p ? p : "");
   H5Dvlen_reclaim(type, space, H5P_DEFAULT, ptrs.data());
   return out;
@@ -188,12 +188,12 @@ void writeRows(hid_t ds, hid_t memType, hsize_t row0, hsize_t rows, const void* 
   hsize_t dims[3] = {0, 0, 0};
   H5Sget_simple_extent_dims(fspace0, dims, nullptr);
   dims[0] = row0 + rows;
-  check(H5Dset_extent(ds, dims), "H5Dset_extent", name, 0);
+  checkStatus(H5Dset_extent(ds, dims), "H5Dset_extent", name);
   Handle fspace(H5Dget_space(ds));
   hsize_t start[3] = {row0, 0, 0}, count[3] = {rows, dims[1], dims[2]};
-  check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select", name, 0);
+  checkStatus(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select", name);
   Handle mspace(H5Screate_simple(rank, count, nullptr));
-  check(H5Dwrite(ds, memType, mspace, fspace, H5P_DEFAULT, data), "H5Dwrite", name, 0);
+  checkStatus(H5Dwrite(ds, memType, mspace, fspace, H5P_DEFAULT, data), "H5Dwrite", name);
 }
 
 template <class T>
@@ -203,7 +203,7 @@ std::vector<T> readAll(hid_t loc, const char* name, hid_t memType, const std::st
   Handle ds(check(H5Dopen2(loc, name, H5P_DEFAULT), "H5Dopen", name));
   Handle space(H5Dget_space(ds));
   std::vector<T> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-  if (!out.empty()) check(H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "H5Dread", name, 0);
+  if (!out.empty()) checkStatus(H5Dread(ds, memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "H5Dread", name);
   return out;
 }
 
@@ -384,7 +384,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunLayout& layout, c
     film.F = createField(film.group, "F", layout.filmCellsCircumferential[f], layout.filmCellsAxial[f]);
     impl->films.push_back(std::move(film));
   }
-  check(H5Fflush(impl->file, H5F_SCOPE_LOCAL), "H5Fflush", path, 0);
+  checkStatus(H5Fflush(impl->file, H5F_SCOPE_LOCAL), "H5Fflush", path);
   impl_ = impl.release();
 }
 
@@ -411,7 +411,7 @@ RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, 
     if (kChannels[c].kind != 0 && ch.columns == 0) continue;
     ch.ds = Handle(check(H5Dopen2(impl->series, kChannels[c].name, H5P_DEFAULT), "H5Dopen", kChannels[c].name));
     hsize_t dims[2] = {keep, ch.columns};
-    check(H5Dset_extent(ch.ds, dims), "H5Dset_extent", kChannels[c].name, 0);
+    checkStatus(H5Dset_extent(ch.ds, dims), "H5Dset_extent", kChannels[c].name);
   }
   for (const auto& name : layout.filmNames) {
     Impl::Film film;
@@ -422,13 +422,13 @@ RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, 
     const auto t = readAll<double>(film.group, "time_s", H5T_NATIVE_DOUBLE, path);
     film.snapshots = static_cast<hsize_t>(std::upper_bound(t.begin(), t.end(), resumeTime) - t.begin());
     hsize_t d1[1] = {film.snapshots};
-    check(H5Dset_extent(film.time, d1), "H5Dset_extent", name, 0);
+    checkStatus(H5Dset_extent(film.time, d1), "H5Dset_extent", name);
     for (hid_t ds : {film.p.id, film.F.id}) {
       Handle sp(H5Dget_space(ds));
       hsize_t d3[3];
       H5Sget_simple_extent_dims(sp, d3, nullptr);
       d3[0] = film.snapshots;
-      check(H5Dset_extent(ds, d3), "H5Dset_extent", name, 0);
+      checkStatus(H5Dset_extent(ds, d3), "H5Dset_extent", name);
     }
     impl->films.push_back(std::move(film));
   }
@@ -437,7 +437,7 @@ RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, 
   impl->lastTime = keep > 0 ? time[keep - 1] : 0.0;
   writeStringAttr(impl->meta, "status", "interrupted");
   writeScalarAttr(impl->meta, "stop_time_s", H5T_NATIVE_DOUBLE, impl->lastTime);
-  check(H5Fflush(impl->file, H5F_SCOPE_LOCAL), "H5Fflush", path, 0);
+  checkStatus(H5Fflush(impl->file, H5F_SCOPE_LOCAL), "H5Fflush", path);
   RunFileWriter w(impl.release());
   w.layout_ = std::move(layout);
   w.written_ = keep;
@@ -501,7 +501,7 @@ void RunFileWriter::flush() {
     buffered_ = 0;
   }
   writeScalarAttr(impl_->meta, "stop_time_s", H5T_NATIVE_DOUBLE, impl_->lastTime);
-  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  checkStatus(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
 }
 
 void RunFileWriter::appendFields(int film, double time, std::span<const double> p,
@@ -519,7 +519,7 @@ void RunFileWriter::appendFields(int film, double time, std::span<const double> 
   writeRows(f.p, H5T_NATIVE_DOUBLE, f.snapshots, 1, p.data(), name.c_str());
   writeRows(f.F, H5T_NATIVE_DOUBLE, f.snapshots, 1, F.data(), name.c_str());
   ++f.snapshots;
-  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  checkStatus(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
 }
 
 void RunFileWriter::finish(const std::string& status, double stopTime) {
@@ -528,7 +528,7 @@ void RunFileWriter::finish(const std::string& status, double stopTime) {
   impl_->lastTime = stopTime;
   writeStringAttr(impl_->meta, "status", status);
   writeScalarAttr(impl_->meta, "stop_time_s", H5T_NATIVE_DOUBLE, stopTime);
-  check(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  checkStatus(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
   impl_->finished = true;
 }
 
@@ -559,7 +559,7 @@ void RunFileWriter::writeCheckpoint(const RunCheckpoint& cp) {
                : H5Gcreate2(file, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   check(g.id, "H5Gopen/H5Gcreate", gname);
   writeScalarAttr(g, "valid", H5T_NATIVE_INT, 0);
-  check(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  checkStatus(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
   if (H5Lexists(g, "names", H5P_DEFAULT) > 0) H5Ldelete(g, "names", H5P_DEFAULT);
   writeStringDataset(g, "names", cp.names, false);
   for (std::size_t i = 0; i < cp.names.size(); ++i) {
@@ -570,20 +570,20 @@ void RunFileWriter::writeCheckpoint(const RunCheckpoint& cp) {
       Handle ds(check(H5Dopen2(g, name, H5P_DEFAULT), "H5Dopen", name));
       Handle sp(H5Dget_space(ds));
       if (static_cast<hsize_t>(H5Sget_simple_extent_npoints(sp)) == n) {
-        if (n > 0) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "H5Dwrite", name, 0);
+        if (n > 0) checkStatus(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "H5Dwrite", name);
         continue;
       }
       H5Ldelete(g, name, H5P_DEFAULT);  // size changed: recreate
     }
     Handle sp(H5Screate_simple(1, &n, nullptr));
     Handle ds(check(H5Dcreate2(g, name, H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Dcreate", name));
-    if (n > 0) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "H5Dwrite", name, 0);
+    if (n > 0) checkStatus(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "H5Dwrite", name);
   }
   writeScalarAttr(g, "time_s", H5T_NATIVE_DOUBLE, cp.time);
   writeScalarAttr(g, "sequence", H5T_NATIVE_INT, ++impl_->checkpointSequence);
-  check(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  checkStatus(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
   writeScalarAttr(g, "valid", H5T_NATIVE_INT, 1);
-  check(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path, 0);
+  checkStatus(H5Fflush(file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -682,7 +682,7 @@ FieldSnapshot readFieldSnapshot(const std::string& path, int film, std::size_t i
     H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
     Handle mspace(H5Screate_simple(3, count, nullptr));
     out->assign(cells, 0.0);
-    check(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, out->data()), "H5Dread", name, 0);
+    checkStatus(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, out->data()), "H5Dread", name);
   }
   return snap;
 }
