@@ -342,6 +342,50 @@ TEST(RunFile, KilledRunResumesFromItsCheckpoint) {
   fs::remove(path);
 }
 
+TEST(RunFile, LayoutWithoutRingsOrFilms) {
+  // A rigid-journal or linear-support run has no rings and no films: those datasets are
+  // omitted, the rest round-trips.
+  const auto path = tempFile("minimal.h5");
+  RunLayout l;
+  l.dofNames = {"J.x", "J.y"};
+  l.sampleRate = 1000.0;
+  {
+    RunFileWriter w(path.string(), l, testMeta(), 3);
+    RunSample s = RunSample::sizedFor(l);
+    for (int k = 0; k < 5; ++k) {
+      s.time = k * 1e-3;
+      s.rotorSpeed = 66.7;
+      s.dof = {0.1 * k, -0.2 * k};
+      w.appendSample(s);
+    }
+    w.finish("complete", 4e-3);
+  }
+  const RunData run = readRunFile(path.string());
+  ASSERT_EQ(run.series.samples, 5u);
+  EXPECT_TRUE(run.layout.ringNames.empty());
+  EXPECT_TRUE(run.layout.filmNames.empty());
+  EXPECT_EQ(run.series.dof[4 * 2 + 1], -0.8);
+  EXPECT_TRUE(run.series.minFraction.empty());
+  fs::remove(path);
+}
+
+TEST(RunFile, TruncatedFileIsAnInputError) {
+  // A file cut short (disk full, copied while written) must give a message, not a crash.
+  const auto path = tempFile("truncated.h5");
+  {
+    RunFileWriter w(path.string(), testLayout(), testMeta(), 4);
+    RunSample s = RunSample::sizedFor(testLayout());
+    for (int k = 0; k < 40; ++k) {
+      fillSample(s, k);
+      w.appendSample(s);
+    }
+    w.finish("complete", 39 / 20000.0);
+  }
+  fs::resize_file(path, fs::file_size(path) / 2);
+  EXPECT_THROW(readRunFile(path.string()), InputError);
+  fs::remove(path);
+}
+
 TEST(RunFile, BadFilesAreInputErrors) {
   const auto empty = tempFile("empty.h5");
   { std::ofstream(empty.string()); }
