@@ -66,12 +66,12 @@ position_mm = 68.5
 name = "S3"
 position_mm = 97.5
 
-# Structural damping of the shaft (MODEL.md section 1: ~1 % on the first modes).
+# Structural damping of the shaft (MODEL.md section 1: ~1 % on the first modes). Modal, on
+# the free-free rotor's flexible modes: unlike Rayleigh's alpha*M term it puts no damping on
+# the rigid-body motion of the rotor in its films, which would damp the oil whirl.
 [damping]
-model = "rayleigh"                     # assumption: Rayleigh damping, C = alpha M + beta K
+model = "modal"                        # assumption: modal damping (rigid-body modes undamped)
 ratio = 0.01                           # assumption: 1 %
-frequency1_Hz = 0.0                    # 0: the first two bending frequencies with the bearings pinned
-frequency2_Hz = 0.0
 
 # Full-floating ring bearings 80 mm apart (Table 2, L_S1), Table 3.
 [[bearings]]
