@@ -116,6 +116,10 @@ int runModel(const ModelOptions& o) {
     for (const auto& x : m.sensors) std::printf("  %s at %.3f mm", x.name.c_str(), x.position * 1e3);
     std::printf("\n");
   }
+  if (!cfg.lumped && cfg.rotor.damping.kind == StructuralDampingKind::Modal)
+    std::printf("\n  structural damping: modal, %.3g %% on every flexible mode of the non-rotating rotor on its "
+                "rigid and linear supports (film stations free, rigid-body modes undamped)\n",
+                100 * cfg.rotor.damping.ratio);
   if (m.rayleighAlpha > 0.0 || m.rayleighBeta > 0.0)
     std::printf("\n  structural damping: Rayleigh C = alpha M + beta K, alpha = %.4g 1/s, beta = %.4g s "
                 "(set at %.1f and %.1f Hz)\n",
