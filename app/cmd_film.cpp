@@ -12,6 +12,8 @@
 #include "core/InputError.h"
 #include "core/film/ReynoldsSolver.h"
 #include "core/film/StaticEquilibrium.h"
+#include "render/FieldFigure.h"
+#include "render/Png.h"
 
 namespace rotorsim::app {
 
@@ -181,6 +183,13 @@ int runFilm(const FilmOptions& o) {
     std::printf("  p_max                   %10.4g  MPa (absolute)\n", r->maxPressure * 1e-6);
     std::printf("  F_min                   %10.4f\n", r->minFraction);
     std::printf("  Newton iterations       %10d  (%s)\n", r->newtonIterations, r->converged ? "converged" : "NOT converged");
+  }
+  if (!o.png.empty()) {
+    Renderer renderer;
+    FieldFigureOptions figure;
+    const Figure f = renderFieldFigure(renderer, spec, *r, figure);
+    writePng(o.png, f.image, f.metadata);
+    std::fprintf(stderr, "rotorsim film: wrote %s (%dx%d px)\n", o.png.c_str(), f.image.width, f.image.height);
   }
   return r->converged ? 0 : 1;
 }
