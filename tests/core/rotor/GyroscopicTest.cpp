@@ -186,5 +186,53 @@ TEST(Campbell, ModesFollowedThroughCrossingByShape) {
   EXPECT_TRUE(orderChanged);  // the crossing lies inside the speed range
 }
 
+// The shaft's own gyroscopic matrix: a uniform spinning Timoshenko shaft, pinned-pinned.
+// With r = x + i y = R sin(kz) e^{i w t} and the section rotation Phi cos(kz) e^{i w t}
+// (k = n pi / L; w > 0 forward, w < 0 backward) the spinning Timoshenko equations give
+//   (kGA k^2 - rho A w^2)(EI k^2 + kGA - rho I w^2 + rho Ip W w) - (kGA k)^2 = 0
+// (M.J. Zu & R.P.S. Han, "Natural frequencies and normal modes of a spinning Timoshenko
+// beam with general boundary conditions", J. Appl. Mech. 59 (1992) S197, hinged-hinged case).
+TEST(Gyroscopic, SpinningTimoshenkoShaftMatchesClosedForm) {
+  const double L = 0.2, D = 0.02;
+  RotorSpec spec;
+  ShaftSegmentSpec seg;
+  seg.length = L;
+  seg.section.outerDiameter = D;
+  spec.segments = {seg};
+  BearingSpec b1, b2;
+  b1.position = 0.0;
+  b2.position = L;
+  spec.bearings = {b1, b2};
+  spec.maxElementLength = L / 40;
+  spec.damping.kind = StructuralDampingKind::None;
+  const RotorModel model = buildRotorModel(spec);
+  const ShaftSection& s = seg.section;
+  const double E = s.material.youngsModulus, rho = s.material.density, A = s.area(), I = s.areaMoment();
+  const double kGA = s.shearCoefficient() * s.material.shearModulus() * A;
+  const double W = 2 * pi * 3000.0;
+  auto det = [&](double w, double k) {
+    return (kGA * k * k - rho * A * w * w) * (E * I * k * k + kGA - rho * I * w * w + rho * 2 * I * W * w) - kGA * kGA * k * k;
+  };
+  // Lowest root of det for w in (0, ...) (forward) and w in (..., 0) (backward), by bisection.
+  auto root = [&](double sign, double k) {
+    double lo = 1.0, hi = lo;
+    while ((det(sign * lo, k) < 0) == (det(sign * (hi * 1.01), k) < 0)) hi *= 1.01;
+    hi *= 1.01;
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      ((det(sign * lo, k) < 0) != (det(sign * mid, k) < 0) ? hi : lo) = mid;
+    }
+    return 0.5 * (lo + hi) / (2 * pi);
+  };
+  const auto modes = dampedModes(linearRotorSystem(model, W), 2);
+  ASSERT_EQ(modes.size(), 2u);
+  const double k1 = pi / L, fb = root(-1.0, k1), ff = root(+1.0, k1);
+  EXPECT_GT((ff - fb) / ff, 0.01);  // the split is 50 times the tolerance below
+  EXPECT_EQ(modes[0].whirl, Whirl::Backward);
+  EXPECT_EQ(modes[1].whirl, Whirl::Forward);
+  EXPECT_NEAR(modes[0].frequencyHz / fb, 1.0, 2e-4);
+  EXPECT_NEAR(modes[1].frequencyHz / ff, 1.0, 2e-4);
+}
+
 }  // namespace
 }  // namespace rotorsim
