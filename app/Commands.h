@@ -13,5 +13,7 @@ void registerFilmCommand(CLI::App& app, CommandAction& run);
 void registerModelCommand(CLI::App& app, CommandAction& run);
 void registerModesCommand(CLI::App& app, CommandAction& run);
 void registerValidateCommand(CLI::App& app, CommandAction& run);
+void registerRenderCommand(CLI::App& app, CommandAction& run);
+void registerCompareCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace rotorsim::app

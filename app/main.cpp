@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   rotorsim::app::registerModelCommand(app, run);
   rotorsim::app::registerModesCommand(app, run);
   rotorsim::app::registerValidateCommand(app, run);
+  rotorsim::app::registerRenderCommand(app, run);
+  rotorsim::app::registerCompareCommand(app, run);
 
   try {
     app.parse(argc, argv);

@@ -11,8 +11,9 @@ namespace rotorsim {
 namespace {
 // Latin-1 (°, µ, ²), Greek (φ, ε, ω, η), general punctuation (–, …), super/subscripts,
 // arrows (↻) and the minus sign U+2212.
-const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2010, 0x2027, 0x2070, 0x209F,
-                                0x2190, 0x21BB, 0x2212, 0x2212, 0x2300, 0x2300, 0};
+// Only what labels use: rasterising the atlas is most of a cold start at 300 dpi.
+const ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2010, 0x2026, 0x2070, 0x2089,
+                                0x2190, 0x2193, 0x21BA, 0x21BB, 0x2212, 0x2212, 0};
 }  // namespace
 
 std::string FontSet::fontPath(bool bold) {
@@ -25,6 +26,7 @@ FontSet::FontSet(double dpi) : dpi_(dpi), atlas_(std::make_unique<ImFontAtlas>()
     if (std::FILE* f = std::fopen(path.c_str(), "rb")) std::fclose(f);
     else throw std::runtime_error(path + ": font file not found (install fonts-dejavu-core)");
     for (int k = 0; k < kSizes; ++k) {
+      if (bold && kPoints[k] < 10) continue;  // bold is for titles only
       ImFontConfig config;
       config.OversampleH = 2;  // horizontal subpixel positions; text is not hinted
       config.OversampleV = 1;
@@ -44,6 +46,11 @@ ImFont* FontSet::font(float sizePt, bool bold) const {
   int best = 0;
   for (int k = 1; k < kSizes; ++k)
     if (std::abs(kPoints[k] - sizePt) < std::abs(kPoints[best] - sizePt)) best = k;
+  if (bold) {
+    best = 0;
+    for (int k = 0; k < kSizes; ++k)
+      if (bold_[k] && (!bold_[best] || std::abs(kPoints[k] - sizePt) < std::abs(kPoints[best] - sizePt))) best = k;
+  }
   return (bold ? bold_ : regular_)[best];
 }
 

@@ -35,7 +35,7 @@ class FontSet {
   double dpi_;
   std::unique_ptr<ImFontAtlas> atlas_;
   static constexpr int kSizes = 5;
-  static constexpr float kPoints[kSizes] = {7, 8, 9, 10, 14};
+  static constexpr float kPoints[kSizes] = {7, 8, 9, 10, 12};
   ImFont* regular_[kSizes] = {};
   ImFont* bold_[kSizes] = {};
 };

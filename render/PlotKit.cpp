@@ -195,10 +195,10 @@ void drawColorBar(Scene& scene, const FontSet& fonts, PixelRect bar, const Color
     const float s = scene.px(2.5f);
     scene.canvas.fillTriangle({bar.x0 - 0.2f * s, y}, {bar.x0 - 1.6f * s, y - s}, {bar.x0 - 1.6f * s, y + s}, kBlack);
   }
-  scene.texts.push_back({(bar.x0 + bar.x1) / 2, bar.y0 - pad, "max " + formatTick(spec.dataMax, decimals),
-                         style.tickPt - 1, 0.5f, 1.0f});
-  scene.texts.push_back({(bar.x0 + bar.x1) / 2, bar.y1 + pad, "min " + formatTick(spec.dataMin, decimals),
-                         style.tickPt - 1, 0.5f, 0.0f});
+  // Left-aligned with the bar, so they reach right (into the margin), not over the plot.
+  const float textX = bar.x0 - scene.px(2.5f);
+  scene.texts.push_back({textX, bar.y0 - pad, "max " + formatTick(spec.dataMax, decimals), style.tickPt - 1, 0.0f, 1.0f});
+  scene.texts.push_back({textX, bar.y1 + pad, "min " + formatTick(spec.dataMin, decimals), style.tickPt - 1, 0.0f, 0.0f});
 }
 
 }  // namespace rotorsim

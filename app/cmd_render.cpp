@@ -1,0 +1,244 @@
+// `rotorsim render --figure NAME --out FILE.png`: draws one figure off-screen (OSMesa, no
+// display). With --input RUN.h5 the figure comes from a recorded run; without it, from the
+// closed-form synthetic data of render/SyntheticData.h (Ocvirk film, whirl orbits, a run-up
+// spectrum), which is what the golden-image tests draw.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/Commands.h"
+#include "core/InputError.h"
+#include "core/io/RunFile.h"
+#include "core/post/Waterfall.h"
+#include "render/DashboardFigure.h"
+#include "render/FieldFigure.h"
+#include "render/PlotFigures.h"
+#include "render/SyntheticData.h"
+#include "render/ThreeDFigures.h"
+
+namespace rotorsim::app {
+
+namespace {
+
+struct RenderOptions {
+  std::string figure, out, input, size, film, dof;
+  double widthMm = NAN, heightMm = NAN, dpi = NAN, time = NAN, filmLength = NAN;
+  bool logAmplitude = false, gauge = false;
+};
+
+std::string allowedFigures() {
+  std::string s;
+  for (const std::string& n : figureNames()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+std::string number(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+// Print size from --size WxH [px] or --width-mm/--height-mm at --dpi (FIGURES.md defaults:
+// 175 mm double column; the dashboard is a 1920 x 1080 video frame at 144 dpi).
+FigureSize figureSize(const RenderOptions& o, bool video) {
+  FigureSize s;
+  s.dpi = std::isnan(o.dpi) ? (video ? 144 : 300) : o.dpi;
+  if (!(s.dpi >= 36 && s.dpi <= 1200)) throw InputError("render: --dpi = " + number(s.dpi) + ": must be in [36, 1200]");
+  if (video) s.widthPx = 1920, s.heightPx = 1080;
+  if (!o.size.empty()) {
+    int w = 0, h = 0;
+    char extra = 0;
+    if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &extra) != 2 || w < 16 || h < 16 || w > 16384 || h > 16384)
+      throw InputError("render: --size = " + o.size + ": must be WxH with 16 <= W, H <= 16384 [px]");
+    s.widthPx = w;
+    s.heightPx = h;
+  } else if (!video) {
+    if (!std::isnan(o.widthMm)) s.widthMm = o.widthMm;
+    if (!std::isnan(o.heightMm)) s.heightMm = o.heightMm;
+    if (!(s.widthMm >= 10 && s.widthMm <= 2000))
+      throw InputError("render: --width-mm = " + number(s.widthMm) + ": must be in [10, 2000] [mm]");
+    if (!(s.heightMm >= 10 && s.heightMm <= 2000))
+      throw InputError("render: --height-mm = " + number(s.heightMm) + ": must be in [10, 2000] [mm]");
+    if (s.width() > 16384 || s.height() > 16384)
+      throw InputError("render: " + number(s.widthMm) + " x " + number(s.heightMm) + " mm at " + number(s.dpi) +
+                       " dpi: more than 16384 px a side");
+  }
+  // A video frame is encoded as yuv420: both sides must be even.
+  if (video && (s.width() % 2 || s.height() % 2))
+    throw InputError("render: --size = " + std::to_string(s.width()) + "x" + std::to_string(s.height()) +
+                     ": video frame sides must be even [px]");
+  return s;
+}
+
+// The pieces of a recorded run the figures need.
+struct RunInput {
+  std::string path;
+  RunData run;
+};
+
+std::size_t filmIndex(const RunInput& in, const std::string& name) {
+  const auto& names = in.run.layout.filmNames;
+  if (names.empty()) throw InputError(in.path + ": the run has no films");
+  if (name.empty()) return 0;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == name) return k;
+  std::string all;
+  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
+  throw InputError("render: --film = " + name + ": not in " + in.path + " (films: " + all + ")");
+}
+
+LinePlotData ringSpeedFromRun(const RunInput& in) {
+  const RunTimeseries& t = in.run.series;
+  const std::size_t rings = in.run.layout.ringNames.size();
+  if (rings == 0 || t.samples == 0) throw InputError(in.path + ": no ring speeds recorded");
+  LinePlotData d;
+  d.title = "Ring speed";
+  d.xLabel = "Rotor speed f [Hz]";
+  d.yLabel = "Ring speed / rotor speed [\u2212]";
+  for (std::size_t r = 0; r < rings; ++r) {
+    Series s{in.run.layout.ringNames[r], r == 0 ? in.run.meta.model : "", {}, {}};
+    const std::vector<double> ring = columnOf(t.ringSpeed, t.samples, rings, r);
+    for (std::size_t k = 0; k < t.samples; ++k)
+      if (std::abs(t.rotorSpeed[k]) > 1e-9) {
+        s.x.push_back(t.rotorSpeed[k]);
+        s.y.push_back(ring[k] / t.rotorSpeed[k]);
+      }
+    d.series.push_back(std::move(s));
+  }
+  return d;
+}
+
+SpectrumMap spectrumFromRun(const RunInput& in, const std::string& dofName, bool logAmplitude) {
+  const RunData& run = in.run;
+  if (run.layout.dofNames.empty()) throw InputError(in.path + ": no degrees of freedom recorded");
+  const std::string name = dofName.empty() ? run.layout.dofNames.front() : dofName;
+  const std::vector<double> signal = dofColumn(run, name);  // InputError listing the names
+  Waterfall w;
+  try {
+    w = computeWaterfall(signal, run.series.rotorSpeed, run.layout.sampleRate);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(in.path + ": " + e.what());
+  }
+  SpectrumMap m;
+  m.speed = w.sliceSpeed;
+  m.frequency = w.frequency;
+  m.amplitude = w.amplitude;
+  m.logAmplitude = logAmplitude;
+  m.amplitudeLabel = "Amplitude of " + name + " [\u00b5m]";
+  const auto [lo, hi] = std::minmax_element(m.speed.begin(), m.speed.end());
+  m.frequencyMax = std::min(m.frequency.back(), 1.25 * *hi);
+  (void)lo;
+  return m;
+}
+
+FilmExample fieldFromRun(const RunInput& in, const RenderOptions& o) {
+  const std::size_t film = filmIndex(in, o.film);
+  const auto& times = in.run.snapshotTimes.at(film);
+  if (times.empty()) throw InputError(in.path + ": film " + in.run.layout.filmNames[film] + " has no field snapshots");
+  // The run file does not store film geometry: the axial length comes from --film-length.
+  if (!(o.filmLength > 0 && o.filmLength < 1e4))
+    throw InputError("render: --film-length = " + number(o.filmLength) +
+                     ": the field from a run file needs the film's axial length, in (0, 1e4) [mm]");
+  std::size_t index = times.size() - 1;  // newest, unless --time picks the nearest
+  if (!std::isnan(o.time)) {
+    index = 0;
+    for (std::size_t k = 1; k < times.size(); ++k)
+      if (std::abs(times[k] - o.time) < std::abs(times[index] - o.time)) index = k;
+  }
+  const FieldSnapshot snap = readFieldSnapshot(in.path, int(film), index);
+  FilmExample ex;
+  ex.spec.name = in.run.layout.filmNames[film] + ", t = " + number(snap.time) + " s";
+  ex.spec.length = o.filmLength * 1e-3;
+  ex.spec.radius = ex.spec.length;
+  parseCavitationModel(in.run.meta.model, ex.spec.model);
+  ex.result.cellsCircumferential = snap.cellsCircumferential;
+  ex.result.cellsAxial = snap.cellsAxial;
+  ex.result.pressure = snap.pressure;
+  ex.result.fraction = snap.fraction;
+  return ex;
+}
+
+int runRender(const RenderOptions& o) {
+  const auto& names = figureNames();
+  if (std::find(names.begin(), names.end(), o.figure) == names.end())
+    throw InputError("render: --figure = " + o.figure + ": must be one of " + allowedFigures());
+  if (o.out.empty()) throw InputError("render: --out is required (a .png file)");
+  const bool video = o.figure == "dashboard";
+  const FigureSize size = figureSize(o, video);
+
+  std::unique_ptr<RunInput> in;
+  if (!o.input.empty()) {
+    in = std::make_unique<RunInput>();
+    in->path = o.input;
+    in->run = readRunFile(o.input);  // InputError for missing / non-HDF5 / wrong layout
+  }
+  auto notFromRun = [&](const std::string& why) {
+    throw InputError("render: --figure = " + o.figure + " with --input: " + why +
+                     " (without --input it draws synthetic data)");
+  };
+
+  Renderer renderer;
+  Figure fig;
+  if (o.figure == "field" || o.figure == "surface") {
+    const FilmExample film = in ? fieldFromRun(*in, o) : ocvirkFilm();
+    if (o.figure == "field") {
+      FieldFigureOptions fo;
+      fo.size = size;
+      fo.gaugePressure = o.gauge;
+      fig = renderFieldFigure(renderer, film.spec, film.result, fo);
+    } else {
+      fig = renderSurfaceFigure(renderer, film.spec, film.result, size);
+    }
+  } else if (o.figure == "orbit") {
+    if (in) notFromRun("orbits need the bearing layout (journal/ring dof pairs and clearances), not in run.h5 yet");
+    fig = renderOrbitFigure(renderer, whirlOrbits(), size);
+  } else if (o.figure == "spectrogram" || o.figure == "waterfall") {
+    SpectrumMap m = in ? spectrumFromRun(*in, o.dof, o.logAmplitude) : runUpSpectrum();
+    m.logAmplitude = o.logAmplitude;
+    fig = o.figure == "spectrogram" ? renderSpectrogramFigure(renderer, m, size)
+                                    : renderWaterfallFigure(renderer, m, size);
+  } else if (o.figure == "eccentricity") {
+    if (in) notFromRun("eccentricities need the bearing clearances, not in run.h5 yet");
+    fig = renderLinePlotFigure(renderer, eccentricityCurves(), size, "eccentricity");
+  } else if (o.figure == "ring-speed") {
+    fig = renderLinePlotFigure(renderer, in ? ringSpeedFromRun(*in) : ringSpeedCurves(), size, "ring-speed");
+  } else {  // dashboard
+    if (in) notFromRun("the dashboard needs orbits and film geometry, not in run.h5 yet");
+    DashboardOptions d;
+    d.width = size.width();
+    d.height = size.height();
+    d.dpi = size.dpi;
+    fig = renderDashboardFigure(renderer, dashboardExample(0.7), d);
+  }
+  fig.metadata.text.push_back({"Source", in ? o.input : std::string("synthetic closed-form data")});
+  writePng(o.out, fig.image, fig.metadata);
+  std::printf("wrote %s: %s, %dx%d px at %g dpi, from %s\n", o.out.c_str(), o.figure.c_str(), fig.image.width,
+              fig.image.height, size.dpi, in ? o.input.c_str() : "synthetic data (no --input)");
+  return 0;
+}
+
+}  // namespace
+
+void registerRenderCommand(CLI::App& app, CommandAction& run) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* c = app.add_subcommand("render", "Draw one figure to a PNG file, off-screen (no display needed)");
+  c->add_option("--figure", o->figure, "Figure: " + allowedFigures())->required();
+  c->add_option("--out", o->out, "Output PNG file")->required();
+  c->add_option("--input", o->input,
+                "Recorded run (DIR/run.h5); without it the figure is drawn from synthetic closed-form data");
+  c->add_option("--size", o->size, "Size in pixels WxH (overrides --width-mm/--height-mm) [px]");
+  c->add_option("--width-mm", o->widthMm, "Print width [mm] (default 175, double column; 85 single)");
+  c->add_option("--height-mm", o->heightMm, "Print height [mm] (default 110)");
+  c->add_option("--dpi", o->dpi, "Resolution [dots per inch] (default 300; dashboard 144)");
+  c->add_option("--film", o->film, "Film to draw for field/surface from a run (default: the first)");
+  c->add_option("--time", o->time, "Snapshot time for field/surface from a run (nearest; default last) [s]");
+  c->add_option("--film-length", o->filmLength, "Axial film length for field/surface from a run [mm]");
+  c->add_option("--dof", o->dof, "Degree of freedom whose spectrum spectrogram/waterfall show (default: first)");
+  c->add_flag("--log-amplitude", o->logAmplitude, "Spectrogram/waterfall: log10 of the amplitude");
+  c->add_flag("--gauge", o->gauge, "Field: gauge pressure p - p_amb on a diverging colour map");
+  c->callback([o, &run] { run = [o] { return runRender(*o); }; });
+}
+
+}  // namespace rotorsim::app

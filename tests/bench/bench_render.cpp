@@ -1,0 +1,61 @@
+// The run-up video's cost per frame: the 1920 x 1080 dashboard (field, orbit, waterfall so
+// far, current values) laid out, drawn on OSMesa/llvmpipe and read back. Goal < 25 ms.
+//   build/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// The Renderer (context, shaders, font atlas) is made once, as the render thread does.
+#include <benchmark/benchmark.h>
+
+#include "render/DashboardFigure.h"
+#include "render/SyntheticData.h"
+
+namespace rotorsim {
+namespace {
+
+Renderer& renderer() {
+  static Renderer r;  // one render "thread" for the whole program
+  return r;
+}
+
+// Layout + draw + multisample resolve + read-back (+ row flip): one video frame.
+void BM_DashboardFrame(benchmark::State& state) {
+  const DashboardData data = dashboardExample(0.7);
+  const DashboardOptions options;
+  Image frame;
+  renderDashboard(renderer(), data, options, frame);  // warm-up: llvmpipe compiles shaders
+  for (auto _ : state) {
+    renderDashboard(renderer(), data, options, frame);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
+  state.counters["px"] = double(frame.width) * frame.height;
+}
+BENCHMARK(BM_DashboardFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The CPU part alone: building the Scene (ticks, contours, polylines, text items).
+void BM_DashboardLayout(benchmark::State& state) {
+  const DashboardData data = dashboardExample(0.7);
+  const DashboardOptions options;
+  const FontSet& fonts = renderer().fonts(options.dpi);
+  for (auto _ : state) {
+    Scene s = buildDashboardScene(fonts, data, options);
+    benchmark::DoNotOptimize(s.canvas.vertices.data());
+  }
+}
+BENCHMARK(BM_DashboardLayout)->Unit(benchmark::kMillisecond);
+
+// Drawing a prepared scene and reading it back, without the layout.
+void BM_DashboardDrawAndReadBack(benchmark::State& state) {
+  const DashboardData data = dashboardExample(0.7);
+  const DashboardOptions options;
+  const Scene s = buildDashboardScene(renderer().fonts(options.dpi), data, options);
+  Image frame;
+  renderer().render(s, frame);
+  for (auto _ : state) {
+    renderer().render(s, frame);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
+}
+BENCHMARK(BM_DashboardDrawAndReadBack)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+}  // namespace rotorsim
+
+BENCHMARK_MAIN();
