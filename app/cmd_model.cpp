@@ -81,7 +81,7 @@ int runModel(const ModelOptions& o) {
   std::printf("rotor model: %s\n  config: %s\n  type: %s, %d nodes, %d elements, %d DOF\n\n", m.name.c_str(),
               cfg.source.c_str(), cfg.lumped ? "lumped Jeffcott" : "Timoshenko beam FE (4 DOF per node)",
               static_cast<int>(m.nodePositions.size()), cfg.lumped ? 0 : elements, m.dofCount);
-  std::printf("  %-26s %14s %14s\n", "", "model", "paper Table 1");
+  std::printf("  %-26s %14s %14s\n", "", "model", "reference");
   auto ref = [](double v, const char* fmt) {
     static char buf[32];
     if (v > 0.0) std::snprintf(buf, sizeof buf, fmt, v);
