@@ -41,12 +41,12 @@ TEST(ThermalClearance, HandCalculationHotShaft) {
 
 TEST(ThermalClearance, DefaultTableAtTopSpeed) {
   // assets/temperatures_default.csv at 3000 Hz: shaft 116.05, ring 95.81, housing 50.05 degC.
-  // c_i = 8.5 + 3758.5*11.5e-6*75.81 - 3750*11.5e-6*96.05 = 8.5 + 3.277096 - 4.142156 = 7.634940 um
+  // c_i = 8.5 + 3758.5*11.5e-6*75.81 - 3750*11.5e-6*96.05 = 8.5 + 3.276717 - 4.142156 = 7.634561 um
   // c_a = 30 + 6495*11.5e-6*30.05 - 6465*11.5e-6*75.81 = 30 + 2.244510 - 5.636284 = 26.608226 um
   const auto path =
       std::filesystem::path(__FILE__).parent_path() / "../../../assets/temperatures_default.csv";
   const Clearances c = thermalClearances(ClearanceSpec{}, temperaturesAt(readTemperatureTable(path.string()), 3000.0));
-  EXPECT_NEAR(c.inner * 1e6, 7.634940, 1e-5);
+  EXPECT_NEAR(c.inner * 1e6, 7.634561, 1e-5);
   EXPECT_NEAR(c.outer * 1e6, 26.608226, 1e-5);
 }
 
