@@ -165,7 +165,16 @@ std::vector<const toml::table*> tableArray(TableReader& r, const toml::table& ro
 ShaftMaterial readMaterial(TableReader& r, const ShaftMaterial& def) {
   ShaftMaterial m;
   m.youngsModulus = r.number("youngs_modulus_GPa", "GPa", kPositive, def.youngsModulus / 1e9, 1e9);
-  m.poissonRatio = r.number("poisson_ratio", "-", {-1.0, 0.5, true, true}, def.poissonRatio);
+  if (r.has("shear_modulus_GPa")) {
+    // E and G given: nu = E/(2G) - 1, which must lie in (-1, 0.5) for an isotropic solid.
+    const double G = r.number("shear_modulus_GPa", "GPa", {m.youngsModulus / 3e9, kInf, true, false}, {}, 1e9);
+    m.poissonRatio = m.youngsModulus / (2.0 * G) - 1.0;
+    if (r.has("poisson_ratio"))
+      throw InputError(fmt::format("{}: {}: give poisson_ratio or shear_modulus_GPa, not both",
+                                   r.where(nullptr), r.key("shear_modulus_GPa")));
+  } else {
+    m.poissonRatio = r.number("poisson_ratio", "-", {-1.0, 0.5, true, true}, def.poissonRatio);
+  }
   m.density = r.number("density_kg_m3", "kg/m^3", kPositive, def.density);
   return m;
 }
@@ -262,7 +271,11 @@ void readTimoshenko(const std::string& file, const toml::table& root, TableReade
     TableReader r(file, *unb[i], fmt::format("unbalances[{}]", i), cfg);
     UnbalanceSpec u;
     u.position = r.number("position_mm", "mm", onShaft, {}, 1e-3);
-    u.amount = r.number("amount_g_mm", "g mm", kPositive, {}, 1e-6);
+    if (r.has("mass_g")) {  // mass times radius, or the product directly
+      u.amount = r.number("mass_g", "g", kPositive, {}, 1e-3) * r.number("radius_mm", "mm", kPositive, {}, 1e-3);
+    } else {
+      u.amount = r.number("amount_g_mm", "g mm", kPositive, {}, 1e-6);
+    }
     u.phase = r.number("phase_deg", "deg", closed(-360.0, 360.0), 0.0, std::numbers::pi / 180.0);
     r.finish();
     s.unbalances.push_back(u);

@@ -151,5 +151,20 @@ type = "rigid"
   EXPECT_NEAR(m.mass(0, 0), 2.0, 1e-12);
 }
 
+TEST(RotorConfig, ShearModulusAndUnbalanceMassRadius) {
+  // E and G instead of E and nu: nu = E/(2G) - 1 (isotropic elasticity); an unbalance as
+  // mass times radius: 0.05 g at 2 mm is Table 1's 0.1 g mm.
+  int line = 0;
+  std::string text = replaceLine(kPaperRotorToml, "poisson_ratio", "shear_modulus_GPa = 80.0", line);
+  text = replaceLine(text, "amount_g_mm", "mass_g = 0.05\nradius_mm = 2.0", line);
+  const RotorConfig cfg = parseRotorConfig(text, "g.toml");
+  EXPECT_NEAR(cfg.rotor.segments[0].section.material.poissonRatio, 210.0 / 160.0 - 1.0, 1e-12);
+  EXPECT_NEAR(cfg.rotor.segments[0].section.material.shearModulus(), 80e9, 1e-3);
+  EXPECT_NEAR(cfg.rotor.unbalances[0].amount, 1e-7, 1e-20);
+  // G <= E/3 would mean nu >= 0.5.
+  const std::string msg = errorOf(replaceLine(kPaperRotorToml, "poisson_ratio", "shear_modulus_GPa = 70.0", line));
+  EXPECT_EQ(msg.rfind("bad.toml:" + std::to_string(line) + ": material.shear_modulus_GPa = 70: must be > 70 [GPa]", 0), 0u) << msg;
+}
+
 }  // namespace
 }  // namespace rotorsim
