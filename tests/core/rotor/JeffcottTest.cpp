@@ -71,30 +71,37 @@ TEST(Jeffcott, UnbalanceResponseOnLinearSupports) {
   //   [k - m W^2 + i c W,   -k                        ] [R_d]   [u W^2 e^{i phase}]
   //   [-k/2,   k/2 + k_b - m_j W^2 + i c_b W          ] [R_j] = [0               ]
   // solved by Cramer's rule.
-  JeffcottSpec j = jeffcott();
-  const double kb = 2e6, cb = 150.0;
-  for (BearingSpec* b : {&j.leftBearing, &j.rightBearing}) {
-    b->type = SupportType::Linear;
-    b->linear.kxx = b->linear.kyy = kb;
-    b->linear.cxx = b->linear.cyy = cb;
-  }
-  const RotorModel m = buildJeffcottModel(j);
-  EXPECT_EQ(m.dofCount, 6);
-  for (double f : {80.0, 160.0, 300.0, 900.0}) {
-    const double W = 2 * pi * f;
-    const cd a11(j.shaftStiffness - j.diskMass * W * W, j.diskDamping * W);
-    const cd a12 = -j.shaftStiffness, a21 = -j.shaftStiffness / 2;
-    const cd a22(j.shaftStiffness / 2 + kb - j.journalMass * W * W, cb * W);
-    const cd F = j.unbalance * W * W * std::polar(1.0, j.unbalancePhase);
-    const cd det = a11 * a22 - a12 * a21;
-    const cd Rd = F * a22 / det, Rj = -a21 * F / det;
-    const Eigen::VectorXcd q = unbalanceResponse(m, linearRotorSystem(m, W));
-    const OrbitAmplitude disk = orbitAmplitude(q, m.sensors[0].dofX, m.sensors[0].dofY);
-    const OrbitAmplitude journal = orbitAmplitude(q, m.bearings[1].dofX, m.bearings[1].dofY);
-    EXPECT_NEAR(disk.forwardRadius / std::abs(Rd), 1.0, 1e-10) << f;
-    EXPECT_NEAR(std::remainder(disk.phaseX - std::arg(Rd), 2 * pi), 0.0, 1e-10) << f;
-    EXPECT_NEAR(journal.forwardRadius / std::abs(Rj), 1.0, 1e-10) << f;
-    EXPECT_NEAR(std::remainder(journal.phaseX - std::arg(Rj), 2 * pi), 0.0, 1e-10) << f;
+  // With cross-coupled stiffness kxy = q = -kyx (as in a fluid film) the support force in
+  // complex form is -(k_b - i q) r, so the same closed form holds with k_b -> k_b - i q.
+  for (double q : {0.0, 8e5}) {
+    JeffcottSpec j = jeffcott();
+    const double kb = 2e6, cb = 150.0;
+    for (BearingSpec* b : {&j.leftBearing, &j.rightBearing}) {
+      b->type = SupportType::Linear;
+      b->linear.kxx = b->linear.kyy = kb;
+      b->linear.kxy = q;
+      b->linear.kyx = -q;
+      b->linear.cxx = b->linear.cyy = cb;
+    }
+    const RotorModel m = buildJeffcottModel(j);
+    EXPECT_EQ(m.dofCount, 6);
+    for (double f : {80.0, 160.0, 300.0, 900.0}) {
+      const double W = 2 * pi * f;
+      const cd a11(j.shaftStiffness - j.diskMass * W * W, j.diskDamping * W);
+      const cd a12 = -j.shaftStiffness, a21 = -j.shaftStiffness / 2;
+      const cd a22(j.shaftStiffness / 2 + kb - j.journalMass * W * W, cb * W - q);
+      const cd F = j.unbalance * W * W * std::polar(1.0, j.unbalancePhase);
+      const cd det = a11 * a22 - a12 * a21;
+      const cd Rd = F * a22 / det, Rj = -a21 * F / det;
+      const Eigen::VectorXcd resp = unbalanceResponse(m, linearRotorSystem(m, W));
+      const OrbitAmplitude disk = orbitAmplitude(resp, m.sensors[0].dofX, m.sensors[0].dofY);
+      const OrbitAmplitude journal = orbitAmplitude(resp, m.bearings[1].dofX, m.bearings[1].dofY);
+      EXPECT_NEAR(disk.forwardRadius / std::abs(Rd), 1.0, 1e-10) << f;
+      EXPECT_NEAR(std::remainder(disk.phaseX - std::arg(Rd), 2 * pi), 0.0, 1e-10) << f;
+      EXPECT_NEAR(journal.forwardRadius / std::abs(Rj), 1.0, 1e-10) << f;
+      EXPECT_NEAR(std::remainder(journal.phaseX - std::arg(Rj), 2 * pi), 0.0, 1e-10) << f;
+      EXPECT_NEAR(disk.backwardRadius / std::abs(Rd), 0.0, 1e-10) << f;
+    }
   }
 }
 
