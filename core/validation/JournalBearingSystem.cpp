@@ -6,10 +6,12 @@
 namespace rotorsim {
 
 namespace {
-// A film step shorter than this (in load cycles) is the frozen-fraction limit dt -> 0:
-// the time term h (F - F_old) / dt pins F to the history. Far below any step the
-// integrator takes (its minimum is 1e-14 of the run) only where it matters: at T_a itself.
-constexpr double kFrozenStep = 1e-12;
+// The film step (in load cycles) that stands for the limit dt -> 0 at the accepted time
+// itself (the flooded start, a trial state at T = T_a): the time term h (F - F_old) / dt
+// then pins F to the history. Not shorter: the film's Newton iteration stalls at the F = 1
+// kink when the time term dominates by more than ~1e8 (measured on the flooded start at
+// 32x8 and 128x16: 1e-9 fails after 60 iterations, 1e-7 converges in 4).
+constexpr double kFrozenStep = 1e-7;
 // Beyond this eccentricity the gap closes at some angle: no film solve.
 constexpr double kMaxEccentricity = 0.999;
 }  // namespace
@@ -51,10 +53,10 @@ bool JournalBearingSystem::rhs(double T, std::span<const double> y, std::span<do
   if (std::hypot(y[0], y[1]) >= kMaxEccentricity) return false;
   const double dT = T - lastAcceptedTime_;
   LoadVector f;
-  if (dT <= kFrozenStep && std::equal(y.begin(), y.end(), acceptedState_.begin())) {
+  if (dT <= 0.0 && std::equal(y.begin(), y.end(), acceptedState_.begin())) {
     f = acceptedForce_;  // the accepted solve: same state, same history
   } else {
-    const FilmResult& r = solver_.step(kinematics(y), std::max(dT, kFrozenStep) * scales_.time);
+    const FilmResult& r = solver_.step(kinematics(y), (dT > 0.0 ? dT : kFrozenStep) * scales_.time);
     ++filmSolves_;
     if (!r.converged) return false;
     f = filmForce(r);

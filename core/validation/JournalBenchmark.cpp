@@ -18,6 +18,9 @@ IntegratorOptions JournalBenchmarkSpec::defaultIntegratorOptions() {
   o.absoluteTolerances = {1e-5, 1e-5, 1e-3, 1e-3};
   o.initialStep = 1e-7;  // the journal starts at rest; the squeeze time scale is ~1e-4
   o.maxStep = 0.005;     // the load pulses have a width of 0.035 in T (Eq. 14)
+  // ROS2 is a W-method: a Jacobian reused over 5 steps keeps its order and halves the film
+  // solves per step (7 -> ~3) at the same accuracy (README notes, integrator comparison).
+  o.jacobianReuse = 5;
   return o;
 }
 

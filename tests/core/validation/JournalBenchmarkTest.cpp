@@ -1,0 +1,109 @@
+// The journal benchmark (paper Sect. 2.4, MODEL.md §7): its scales, its load, the groove
+// construction, and the motion (periodic, two-phase against Elrod). The motion tests run a
+// coarse grid (32x8) and a loose tolerance to stay fast; `rotorsim validate journal` runs
+// the fine case (numbers in the README notes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/film/ReynoldsSolver.h"
+#include "core/validation/JournalBenchmark.h"
+
+namespace rotorsim {
+namespace {
+
+// MODEL.md §7: c = psi R = 20 µm, t_s = L/U is one revolution (15 ms at 4000 rpm), and
+// Table 4's mass is the dimensionless 1e-6: m = 1e-6 * 6 eta L^5 / (c^3 U).
+TEST(JournalBenchmark, ScalesOfTable4) {
+  const JournalBenchmarkSpec spec;
+  const JournalScales k = journalScales(spec);
+  EXPECT_NEAR(k.clearance, 20e-6, 1e-12);
+  EXPECT_NEAR(k.time, 60.0 / 4000.0, 1e-12);
+  const double L = std::numbers::pi * 25e-3, U = 4000.0 / 60.0 * 2 * std::numbers::pi * 12.5e-3;
+  EXPECT_NEAR(k.pressure, 6 * 7.5e-3 * U * L / (20e-6 * 20e-6), 1e-6 * k.pressure);
+  // 3.21 kg is Table 4's rounding of 1e-6 * 6 eta L^5 / (c^3 U) = 3.2105 kg.
+  EXPECT_NEAR(k.mass, 1e-6, 0.002e-6);
+}
+
+// MODEL.md §7: with the brackets restored, W(0.5) = 0.01 (cos 0.3, sin 0.3).
+TEST(JournalBenchmark, LoadOfEq14) {
+  const LoadVector w = journalLoad(0.5);
+  const double tail = 0.01 * std::exp(-400.0 * 0.0625);  // the T = 0.25 pulse, 1.4e-13
+  // 0.95534 and 0.0029552 are cos 0.3 and sin 0.3 / 100 to 5 digits: half a unit of the last.
+  EXPECT_NEAR(w.x, 0.01 * std::cos(0.3) + tail, 0.5e-7);
+  EXPECT_NEAR(w.y, 0.01 * std::sin(0.3), 0.5e-7);
+  EXPECT_NEAR(journalLoad(0.25).x, 0.01 * (1.0 + 0.95534 * std::exp(-25.0)), 1e-15);
+  EXPECT_DOUBLE_EQ(journalLoad(1.5).x, journalLoad(0.5).x);  // period 1
+}
+
+// The groove sits at distance b = 0.1 pi d from the free edge. With the journal centred
+// and not turning, the film is plane Poiseuille flow from the groove to each edge: the side
+// flow is 2 (pi d) c^3 (p_groove - p_amb) / (12 eta b) in closed form (both halves). The
+// finite-volume solution of a linear profile is exact, so this holds to round-off only if
+// the held groove cells sit exactly at distance b (journalScales' construction).
+TEST(JournalBenchmark, GrooveAtDistanceBFromTheFreeEdge) {
+  for (int nz : {4, 8, 16}) {
+    JournalBenchmarkSpec spec;
+    spec.model = CavitationModel::Elrod;
+    spec.cellsCircumferential = 32;
+    spec.cellsAxial = nz;
+    ReynoldsSolver solver(journalFilmSpec(spec));
+    FilmKinematics k;  // centred, at rest
+    const FilmResult& r = solver.solveStationary(k);
+    const double b = 0.1 * std::numbers::pi * spec.diameter, c = 20e-6;
+    const double q = 2.0 * std::numbers::pi * spec.diameter * c * c * c * (spec.groovePressure - spec.ambientPressure) /
+                     (12.0 * spec.viscosity * b);
+    EXPECT_NEAR(r.sideFlow, q, 1e-9 * q) << "N_z = " << nz;
+    EXPECT_NEAR(r.forceOnInner.x, 0.0, 1e-9);  // a uniform groove pressure carries nothing
+  }
+}
+
+JournalBenchmarkSpec coarse(CavitationModel m, int cycles) {
+  JournalBenchmarkSpec s;
+  s.model = m;
+  s.cellsCircumferential = 32;
+  s.cellsAxial = 8;
+  s.cycles = cycles;
+  s.samplesPerCycle = 100;
+  s.integrator.relativeTolerance = 1e-3;
+  for (double& a : s.integrator.absoluteTolerances) a *= 10.0;
+  return s;
+}
+
+// Paper Sect. 2.4: "a periodic solution is obtained after the initial conditions have
+// decayed". From the flooded start the cycle-to-cycle difference of the eccentricity must
+// shrink (the transient decays: cycle 4 repeats cycle 3 at least 3x better than cycle 3
+// repeats cycle 2) and be below 1 % of the clearance by cycle 4.
+TEST(JournalBenchmark, MotionBecomesPeriodic) {
+  for (CavitationModel m : {CavitationModel::Elrod, CavitationModel::TwoPhase}) {
+    const JournalBenchmarkResult r = runJournalBenchmark(coarse(m, 4));
+    const double d3 = cycleRepeatDifference(r.samples, 100, 3), d4 = cycleRepeatDifference(r.samples, 100, 4);
+    EXPECT_LT(d4, 0.01) << cavitationModelName(m);
+    EXPECT_LT(d4, d3 / 3.0) << cavitationModelName(m) << ": d3 = " << d3 << ", d4 = " << d4;
+    EXPECT_EQ(r.filmNonConverged, 0) << cavitationModelName(m);
+    // Ausas, Jai & Buscaglia (2009) and the paper's Fig. 8 show the journal near the wall in
+    // the periodic regime (eccentricity maxima of about 0.8-0.9+); not a tight reference.
+    EXPECT_GT(r.maxEccentricityPerCycle[3], 0.8);
+    EXPECT_LT(r.maxEccentricityPerCycle[3], 0.97);
+  }
+}
+
+// Paper Sect. 2.4: two-phase against the Elrod reference differ "at most 6.4 %" in the third
+// load cycle (relative difference of the eccentricity). Our pointwise relative difference
+// |e_tp - e_el| / e_el peaks where the journal crosses near the centre (T = 2.2, e ~ 0.4):
+// 6.47 % (32x8), 6.57 % (64x8), 6.66 % (128x16), insensitive to the time tolerance. The
+// paper's reference is another Elrod code ([28], regularised) and its metric is not stated,
+// so the assertion is the paper's value to within a quarter of itself (not a fit: our
+// number is reported as measured, slightly above 6.4 %).
+TEST(JournalBenchmark, TwoPhaseAgainstElrodInTheThirdCycle) {
+  const JournalBenchmarkResult tp = runJournalBenchmark(coarse(CavitationModel::TwoPhase, 3));
+  const JournalBenchmarkResult el = runJournalBenchmark(coarse(CavitationModel::Elrod, 3));
+  const double d = maxRelativeEccentricityDifference(tp.samples, el.samples, 3);
+  EXPECT_NEAR(d, 0.064, 0.016);
+  // Both models reach the same maximum eccentricity in cycle 3 to within 1 % (Fig. 8b).
+  EXPECT_NEAR(tp.maxEccentricityPerCycle[2], el.maxEccentricityPerCycle[2], 0.01 * el.maxEccentricityPerCycle[2]);
+}
+
+}  // namespace
+}  // namespace rotorsim
