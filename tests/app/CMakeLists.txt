@@ -35,3 +35,14 @@ rotorsim_cli_test(modes.campbell 0 "mode4" modes --campbell 500:1500:500 --modes
 rotorsim_cli_test(modes.no_speed 2 "give at least one --speed" modes)
 rotorsim_cli_test(modes.bad_campbell 2 "--campbell = 9:1:1: must have" modes --campbell 9:1:1)
 rotorsim_cli_test(modes.zero_speed_films 2 "film bearings need a speed > 0" modes --speed 0)
+
+# rotorsim validate journal: the paper's validation case (Sect. 2.4), coarse and short here.
+rotorsim_cli_test(validate.journal_runs 0 "max_relative_difference_cycle3"
+  validate journal --model elrod --model two-phase --cycles 3 --grid 32x8 --rtol 1e-3
+  --out ${CMAKE_CURRENT_BINARY_DIR}/validate_journal)
+rotorsim_cli_test(validate.unknown_model 2 "--model = gumbel: must be one of" validate journal --model gumbel)
+rotorsim_cli_test(validate.zero_cycles 2 "--cycles = 0: must be in \\[1, 1000\\]" validate journal --cycles 0)
+rotorsim_cli_test(validate.odd_grid 2 "--grid = 64x7: must be NPHIxNZ" validate journal --grid 64x7)
+rotorsim_cli_test(validate.small_grid 2 "--grid = 8x2: must be NPHIxNZ" validate journal --grid 8x2)
+rotorsim_cli_test(validate.unwritable_out 2 "--out = /proc/rotorsim: cannot create"
+  validate journal --cycles 1 --grid 32x8 --out /proc/rotorsim)
