@@ -11,10 +11,10 @@
 #include "app/Commands.h"
 #include "core/InputError.h"
 #include "core/io/RunFile.h"
-#include "core/post/Waterfall.h"
 #include "render/DashboardFigure.h"
 #include "render/FieldFigure.h"
 #include "render/PlotFigures.h"
+#include "render/RunFigureData.h"
 #include "render/SyntheticData.h"
 #include "render/ThreeDFigures.h"
 
@@ -78,63 +78,8 @@ struct RunInput {
   RunData run;
 };
 
-std::size_t filmIndex(const RunInput& in, const std::string& name) {
-  const auto& names = in.run.layout.filmNames;
-  if (names.empty()) throw InputError(in.path + ": the run has no films");
-  if (name.empty()) return 0;
-  for (std::size_t k = 0; k < names.size(); ++k)
-    if (names[k] == name) return k;
-  std::string all;
-  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-  throw InputError("render: --film = " + name + ": not in " + in.path + " (films: " + all + ")");
-}
-
-LinePlotData ringSpeedFromRun(const RunInput& in) {
-  const RunTimeseries& t = in.run.series;
-  const std::size_t rings = in.run.layout.ringNames.size();
-  if (rings == 0 || t.samples == 0) throw InputError(in.path + ": no ring speeds recorded");
-  LinePlotData d;
-  d.title = "Ring speed";
-  d.xLabel = "Rotor speed f [Hz]";
-  d.yLabel = "Ring speed / rotor speed [\u2212]";
-  for (std::size_t r = 0; r < rings; ++r) {
-    Series s{in.run.layout.ringNames[r], r == 0 ? in.run.meta.model : "", {}, {}};
-    const std::vector<double> ring = columnOf(t.ringSpeed, t.samples, rings, r);
-    for (std::size_t k = 0; k < t.samples; ++k)
-      if (std::abs(t.rotorSpeed[k]) > 1e-9) {
-        s.x.push_back(t.rotorSpeed[k]);
-        s.y.push_back(ring[k] / t.rotorSpeed[k]);
-      }
-    d.series.push_back(std::move(s));
-  }
-  return d;
-}
-
-SpectrumMap spectrumFromRun(const RunInput& in, const std::string& dofName, bool logAmplitude) {
-  const RunData& run = in.run;
-  if (run.layout.dofNames.empty()) throw InputError(in.path + ": no degrees of freedom recorded");
-  const std::string name = dofName.empty() ? run.layout.dofNames.front() : dofName;
-  const std::vector<double> signal = dofColumn(run, name);  // InputError listing the names
-  Waterfall w;
-  try {
-    w = computeWaterfall(signal, run.series.rotorSpeed, run.layout.sampleRate);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(in.path + ": " + e.what());
-  }
-  SpectrumMap m;
-  m.speed = w.sliceSpeed;
-  m.frequency = w.frequency;
-  m.amplitude = w.amplitude;
-  m.logAmplitude = logAmplitude;
-  m.amplitudeLabel = "Amplitude of " + name + " [\u00b5m]";
-  const auto [lo, hi] = std::minmax_element(m.speed.begin(), m.speed.end());
-  m.frequencyMax = std::min(m.frequency.back(), 1.25 * *hi);
-  (void)lo;
-  return m;
-}
-
 FilmExample fieldFromRun(const RunInput& in, const RenderOptions& o) {
-  const std::size_t film = filmIndex(in, o.film);
+  const int film = filmIndexInRun(in.run, in.path, o.film);
   const auto& times = in.run.snapshotTimes.at(film);
   if (times.empty()) throw InputError(in.path + ": film " + in.run.layout.filmNames[film] + " has no field snapshots");
   // The run file does not store film geometry: the axial length comes from --film-length.
@@ -147,17 +92,7 @@ FilmExample fieldFromRun(const RunInput& in, const RenderOptions& o) {
     for (std::size_t k = 1; k < times.size(); ++k)
       if (std::abs(times[k] - o.time) < std::abs(times[index] - o.time)) index = k;
   }
-  const FieldSnapshot snap = readFieldSnapshot(in.path, int(film), index);
-  FilmExample ex;
-  ex.spec.name = in.run.layout.filmNames[film] + ", t = " + number(snap.time) + " s";
-  ex.spec.length = o.filmLength * 1e-3;
-  ex.spec.radius = ex.spec.length;
-  parseCavitationModel(in.run.meta.model, ex.spec.model);
-  ex.result.cellsCircumferential = snap.cellsCircumferential;
-  ex.result.cellsAxial = snap.cellsAxial;
-  ex.result.pressure = snap.pressure;
-  ex.result.fraction = snap.fraction;
-  return ex;
+  return filmFromSnapshot(in.run, in.path, film, readFieldSnapshot(in.path, film, index), o.filmLength * 1e-3);
 }
 
 int runRender(const RenderOptions& o) {
@@ -195,7 +130,7 @@ int runRender(const RenderOptions& o) {
     if (in) notFromRun("orbits need the bearing layout (journal/ring dof pairs and clearances), not in run.h5 yet");
     fig = renderOrbitFigure(renderer, whirlOrbits(), size);
   } else if (o.figure == "spectrogram" || o.figure == "waterfall") {
-    SpectrumMap m = in ? spectrumFromRun(*in, o.dof, o.logAmplitude) : runUpSpectrum();
+    SpectrumMap m = in ? spectrumFromRun(in->run, in->path, o.dof) : runUpSpectrum();
     m.logAmplitude = o.logAmplitude;
     fig = o.figure == "spectrogram" ? renderSpectrogramFigure(renderer, m, size)
                                     : renderWaterfallFigure(renderer, m, size);
@@ -203,7 +138,7 @@ int runRender(const RenderOptions& o) {
     if (in) notFromRun("eccentricities need the bearing clearances, not in run.h5 yet");
     fig = renderLinePlotFigure(renderer, eccentricityCurves(), size, "eccentricity");
   } else if (o.figure == "ring-speed") {
-    fig = renderLinePlotFigure(renderer, in ? ringSpeedFromRun(*in) : ringSpeedCurves(), size, "ring-speed");
+    fig = renderLinePlotFigure(renderer, in ? ringSpeedFromRun(in->run, in->path) : ringSpeedCurves(), size, "ring-speed");
   } else {  // dashboard
     if (in) notFromRun("the dashboard needs orbits and film geometry, not in run.h5 yet");
     DashboardOptions d;

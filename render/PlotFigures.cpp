@@ -168,8 +168,13 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
   checkSpectrum(d);
   const PlotStyle style;
   const std::size_t nS = d.speed.size(), nF = d.frequency.size();
-  const double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
-  const double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
+  double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
+  double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
+  if (!(sMax - sMin > 1e-9 * std::max(1.0, std::abs(sMax)))) {  // constant speed: open the axis
+    const double half = std::max(1.0, 0.05 * std::abs(sMin));
+    sMin -= half;
+    sMax += half;
+  }
   const double fMin = std::max(0.0, d.frequency.front());
   const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
   const Ticks xt = tightTicks(sMin, sMax, 6), yt = tightTicks(fMin, fMax, 6);
@@ -194,7 +199,8 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
   // Spectrum slices as texture columns (speed along x), bins as rows (frequency up).
   // Slices are taken as evenly spaced in speed; the texture spans the first to last slice.
   FieldLayer f;
-  const double ds = nS > 1 ? (d.speed.back() - d.speed.front()) / (nS - 1) : 1.0;
+  double ds = nS > 1 ? (d.speed.back() - d.speed.front()) / (nS - 1) : 0.0;
+  if (!(ds > 0)) ds = sMax - sMin;  // one speed: a single column across the axis
   const double df = (d.frequency.back() - d.frequency.front()) / (nF - 1);
   f.rect = {axes.px(d.speed.front() - ds / 2), axes.py(d.frequency.back() + df / 2),
             axes.px(d.speed.back() + ds / 2), axes.py(d.frequency.front() - df / 2)};
@@ -206,11 +212,8 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
   f.valueMin = float(bar.valueMin);
   f.valueMax = float(bar.valueMax);
   f.smooth = true;
-  // Clip the field to the axes (the last half slice must not spill over the frame).
-  f.rect.x0 = std::max(f.rect.x0, axes.area.x0);
-  f.rect.x1 = std::min(f.rect.x1, axes.area.x1);
-  f.rect.y0 = std::max(f.rect.y0, axes.area.y0);
-  f.rect.y1 = std::min(f.rect.y1, axes.area.y1);
+  // Only what lies inside the axes (bins above the shown frequency, the outer half slices).
+  f.clipToRect(axes.area);
   scene.fields.push_back(std::move(f));
 
   // Order lines f = n x rotor speed: white dashes on a dark halo, labelled at their upper end.

@@ -134,8 +134,9 @@ struct Renderer::Impl {
     gl.Uniform1f(field.uniform("valueMin"), f.valueMin);
     gl.Uniform1f(field.uniform("valueMax"), f.valueMax);
     // Two triangles; t = 0 at the bottom edge (row 0), 1 at the top.
-    const float q[] = {f.rect.x0, f.rect.y1, 0, 0, f.rect.x1, f.rect.y1, 1, 0, f.rect.x1, f.rect.y0, 1, 1,
-                       f.rect.x0, f.rect.y1, 0, 0, f.rect.x1, f.rect.y0, 1, 1, f.rect.x0, f.rect.y0, 0, 1};
+    const float s0 = f.texS0, s1 = f.texS1, t0 = f.texT0, t1 = f.texT1;
+    const float q[] = {f.rect.x0, f.rect.y1, s0, t0, f.rect.x1, f.rect.y1, s1, t0, f.rect.x1, f.rect.y0, s1, t1,
+                       f.rect.x0, f.rect.y1, s0, t0, f.rect.x1, f.rect.y0, s1, t1, f.rect.x0, f.rect.y0, s0, t1};
     gl.BindVertexArray(vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
     gl.BufferData(GL_ARRAY_BUFFER, sizeof q, q, GL_STREAM_DRAW);

@@ -2,6 +2,7 @@
 // Everything one picture shows, as plain data: figures build a Scene (CPU only, testable
 // without GL) and the Renderer draws it. Layers, bottom to top:
 //   underlay canvas, lit surfaces (depth-tested), colour-mapped fields, canvas, text.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -27,6 +28,23 @@ struct FieldLayer {
   ColormapName map = ColormapName::Viridis;
   bool smooth = true;          // bilinear between cell centres, else one colour per cell
   bool periodicColumns = false;  // interpolate across the left/right edge (phi is periodic)
+  // The part of the texture the rectangle shows (s along x, t from the bottom edge up);
+  // clipToRect() narrows it together with the rectangle.
+  float texS0 = 0, texS1 = 1, texT0 = 0, texT1 = 1;
+
+  // Shrinks the rectangle to `clip`, keeping every value where it was.
+  void clipToRect(const PixelRect& clip) {
+    const PixelRect r = rect;
+    const float x0 = std::max(r.x0, clip.x0), x1 = std::min(r.x1, clip.x1);
+    const float y0 = std::max(r.y0, clip.y0), y1 = std::min(r.y1, clip.y1);
+    auto lerp = [](float a, float b, float u) { return a + (b - a) * u; };
+    const float s0 = texS0, s1 = texS1, t0 = texT0, t1 = texT1;
+    texS0 = lerp(s0, s1, (x0 - r.x0) / r.width());
+    texS1 = lerp(s0, s1, (x1 - r.x0) / r.width());
+    texT0 = lerp(t0, t1, (r.y1 - y1) / r.height());  // t grows upwards, y downwards
+    texT1 = lerp(t0, t1, (r.y1 - y0) / r.height());
+    rect = {x0, y0, x1, y1};
+  }
 };
 
 // A triangle mesh lit by one directional light (shaders/surface.*.glsl).

@@ -11,8 +11,13 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
   checkSpectrum(d);
   const PlotStyle style;
   const std::size_t nS = d.speed.size(), nF = d.frequency.size();
-  const double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
-  const double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
+  double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
+  double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
+  if (!(sMax - sMin > 1e-9 * std::max(1.0, std::abs(sMax)))) {  // constant speed: open the axis
+    const double half = std::max(1.0, 0.05 * std::abs(sMin));
+    sMin -= half;
+    sMax += half;
+  }
   const double fMin = std::max(0.0, d.frequency.front());
   const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
   auto amp = [&](std::size_t s, std::size_t b) {
@@ -60,7 +65,7 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
   const float w = std::max(1.0f, scene.px(0.7f));
   const double aFloor = at.axisMin;
   // Slices at least 2.5 pt apart in depth, so lines do not merge; the latest is always drawn.
-  const double spacing = depthDy * (nS > 1 ? (d.speed.back() - d.speed.front()) / (nS - 1) : 1.0) / (sMax - sMin);
+  const double spacing = depthDy * (nS > 1 ? (d.speed.back() - d.speed.front()) / (nS - 1) : 0.0) / (sMax - sMin);
   const std::size_t stride = std::max<std::size_t>(1, std::size_t(std::ceil(scene.px(2.5f) / std::max(spacing, 1e-6))));
   std::vector<std::size_t> drawn;
   for (std::size_t k = nS; k-- > 0;)

@@ -102,3 +102,32 @@ TEST(ShaderProgram, EveryEmbeddedShaderCompiles) {
 
 }  // namespace
 }  // namespace rotorsim
+
+namespace rotorsim {
+namespace {
+
+// A clipped field keeps each value at its place: a 4-column field over x = 0..40 px,
+// clipped to x = 10..40, shows columns 1..3 exactly where they were (nearest sampling).
+TEST(Renderer, ClippedFieldKeepsValuesInPlace) {
+  Renderer renderer;
+  Scene s;
+  s.width = 40;
+  s.height = 4;
+  FieldLayer f;
+  f.rect = {0, 0, 40, 4};
+  f.columns = 4;
+  f.rows = 1;
+  f.values = {0.1f, 0.35f, 0.6f, 0.85f};
+  f.smooth = false;
+  f.clipToRect({10, 0, 40, 4});
+  s.fields.push_back(f);
+  const Image im = renderer.render(s);
+  const Colormap& map = colormap(ColormapName::Viridis);
+  EXPECT_EQ(im.at(5, 2), (Rgba8{255, 255, 255, 255}));  // clipped away
+  EXPECT_EQ(im.at(15, 2), map(0.35));
+  EXPECT_EQ(im.at(25, 2), map(0.6));
+  EXPECT_EQ(im.at(35, 2), map(0.85));
+}
+
+}  // namespace
+}  // namespace rotorsim
