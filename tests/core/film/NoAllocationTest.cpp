@@ -1,0 +1,63 @@
+// A film solve allocates nothing after set-up (DESIGN.md: solvers are plain objects with
+// preallocated buffers). Counts calls of the global operator new while a solve runs.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "tests/core/film/FilmTestSupport.h"
+
+namespace {
+std::atomic<long> gAllocations{0};
+std::atomic<bool> gCounting{false};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rotorsim::test {
+namespace {
+
+TEST(FilmSolver, StepsAndStationarySolvesDoNotAllocate) {
+  // The counter itself sees an allocation (so this test can fail).
+  gAllocations = 0;
+  gCounting = true;
+  { auto* probe = new std::vector<double>(16); delete probe; }
+  gCounting = false;
+  ASSERT_GE(gAllocations.load(), 1);
+  for (CavitationModel model : {CavitationModel::TwoPhase, CavitationModel::Elrod,
+                                CavitationModel::HalfSommerfeld, CavitationModel::ShortBearing}) {
+    FilmSpec spec = plainBearing(model, 7.5e-3, 5e-3, 8.5e-6, 0.0107, 64, 16);
+    SupplyHoles holes;
+    holes.count = 6;
+    holes.diameter = 1.5e-3;
+    holes.pressure = spec.ambientPressure + 2e5;
+    spec.supply.holes.push_back(holes);
+    ReynoldsSolver solver(spec);
+    FilmKinematics k = journalAt(0.6, 8.5e-6, 2 * std::numbers::pi * 1500);
+    k.outerSpin = 2 * std::numbers::pi * 450;
+    solver.solveStationary(k);  // first solve: buffers are already sized by the constructor
+    gAllocations = 0;
+    gCounting = true;
+    for (int n = 1; n <= 20; ++n) {
+      k.outerAngle = 0.01 * n;  // holes move onto other cells
+      k.innerPosition.y = 1e-7 * n;
+      k.innerVelocity.y = 0.05;
+      solver.step(k, 2e-6);
+      solver.acceptStep();
+    }
+    solver.solveStationary(k);
+    gCounting = false;
+    EXPECT_EQ(gAllocations.load(), 0) << cavitationModelName(model);
+  }
+}
+
+}  // namespace
+}  // namespace rotorsim::test
