@@ -1,5 +1,6 @@
 #include "render/Canvas.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rotorsim {
@@ -40,44 +41,73 @@ void Canvas::fillConvex(const std::vector<Point2>& points, Rgba8 color) {
 
 void Canvas::fillCircle(Point2 centre, float radius, Rgba8 color) {
   const int n = std::max(12, int(radius * 2));
-  std::vector<Point2> p(n);
+  const float inner = std::max(0.0f, radius - feather / 2), outer = inner + feather;
+  Rgba8 clear = color;
+  clear.a = 0;
   for (int k = 0; k < n; ++k) {
-    const float a = float(2 * M_PI * k / n);
-    p[k] = {centre.x + radius * std::cos(a), centre.y + radius * std::sin(a)};
+    const float a0 = float(2 * M_PI * k / n), a1 = float(2 * M_PI * (k + 1) / n);
+    const Point2 u0{std::cos(a0), std::sin(a0)}, u1{std::cos(a1), std::sin(a1)};
+    fillTriangle(centre, centre + inner * u0, centre + inner * u1, color);
+    if (feather > 0) {
+      fillTriangle(centre + inner * u0, centre + outer * u0, centre + outer * u1, color, clear, clear);
+      fillTriangle(centre + inner * u0, centre + outer * u1, centre + inner * u1, color, clear, color);
+    }
   }
-  fillConvex(p, color);
 }
 
 void Canvas::line(Point2 a, Point2 b, float width, Rgba8 color) { polyline({a, b}, width, color); }
 
 void Canvas::polyline(const std::vector<Point2>& points, float width, Rgba8 color, bool closed) {
-  polyline(points, std::vector<Rgba8>(points.size(), color), width);
-  if (closed && points.size() > 2) polyline({points.back(), points.front(), points[1]}, std::vector<Rgba8>(3, color), width);
+  polyline(points, std::vector<Rgba8>(points.size(), color), width, closed && points.size() > 2);
 }
 
-void Canvas::polyline(const std::vector<Point2>& pts, const std::vector<Rgba8>& colors, float width) {
+void Canvas::polyline(const std::vector<Point2>& pts, const std::vector<Rgba8>& colors, float width, bool closed) {
   const std::size_t n = pts.size();
   if (n < 2) return;
-  const float h = width / 2;
-  // Offset of each point: the mitre of the two segment normals, limited to 2 widths.
-  std::vector<Point2> left(n), right(n);
+  // Opaque core of half-width `core`, then (if feathered) a fringe out to `outer` whose
+  // alpha falls to 0. Lines thinner than the fringe get a fainter core, not a thinner one.
+  const float f = feather;
+  const float core = f > 0 ? std::max(0.0f, (width - f) / 2) : width / 2;
+  const float outer = core + f;
+  const float coverage = f > 0 && width < f ? width / f : 1.0f;
+  // Per point: the mitre direction (sum of the two segment normals) and the factor that
+  // keeps the line's width along it, limited so sharp turns do not spike (a bevel).
+  std::vector<Point2> dir(n);
+  std::vector<float> scale(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Point2 nPrev = k > 0 ? unitNormal(pts[k - 1], pts[k]) : unitNormal(pts[k], pts[k + 1]);
-    const Point2 nNext = k + 1 < n ? unitNormal(pts[k], pts[k + 1]) : nPrev;
+    // A closed line's ends are joined like any other corner.
+    const Point2 nPrev = k > 0 ? unitNormal(pts[k - 1], pts[k])
+                         : closed ? unitNormal(pts[n - 1], pts[0])
+                                  : unitNormal(pts[k], pts[k + 1]);
+    const Point2 nNext = k + 1 < n ? unitNormal(pts[k], pts[k + 1]) : closed ? unitNormal(pts[k], pts[0]) : nPrev;
     Point2 m = nPrev + nNext;
     const float len = std::sqrt(m.x * m.x + m.y * m.y);
-    if (len < 1e-3f) m = nNext;
-    else m = (1.0f / len) * m;
-    float cosHalf = m.x * nNext.x + m.y * nNext.y;
-    float scale = cosHalf > 0.25f ? h / cosHalf : h;  // beyond the limit: no mitre
-    if (scale > 2 * width) scale = 2 * width;
-    left[k] = pts[k] + scale * m;
-    right[k] = pts[k] - scale * m;
+    m = len < 1e-3f ? nNext : (1.0f / len) * m;
+    const float cosHalf = m.x * nNext.x + m.y * nNext.y;
+    dir[k] = m;
+    scale[k] = std::min(cosHalf > 0.25f ? 1.0f / cosHalf : 1.0f, 4.0f);
   }
-  for (std::size_t k = 0; k + 1 < n; ++k) {
-    if (pts[k].x == pts[k + 1].x && pts[k].y == pts[k + 1].y) continue;
-    fillTriangle(left[k], left[k + 1], right[k + 1], colors[k], colors[k + 1], colors[k + 1]);
-    fillTriangle(left[k], right[k + 1], right[k], colors[k], colors[k + 1], colors[k]);
+  auto at = [&](std::size_t k, float d) { return pts[k] + (d * scale[k]) * dir[k]; };
+  auto withAlpha = [](Rgba8 c, float a) {
+    c.a = std::uint8_t(std::lround(c.a * a));
+    return c;
+  };
+  const std::size_t segments = closed ? n : n - 1;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const std::size_t j = (k + 1) % n;
+    if (pts[k].x == pts[j].x && pts[k].y == pts[j].y) continue;
+    const Rgba8 ca = withAlpha(colors[k], coverage), cb = withAlpha(colors[j], coverage);
+    if (core > 0) {
+      fillTriangle(at(k, core), at(j, core), at(j, -core), ca, cb, cb);
+      fillTriangle(at(k, core), at(j, -core), at(k, -core), ca, cb, ca);
+    }
+    if (f > 0) {
+      const Rgba8 ta = withAlpha(ca, 0), tb = withAlpha(cb, 0);
+      for (float side : {1.0f, -1.0f}) {
+        fillTriangle(at(k, side * core), at(j, side * core), at(j, side * outer), ca, cb, tb);
+        fillTriangle(at(k, side * core), at(j, side * outer), at(k, side * outer), ca, tb, ta);
+      }
+    }
   }
 }
 

@@ -16,6 +16,10 @@ struct ColorVertex {
 
 struct Canvas {
   std::vector<ColorVertex> vertices;  // triangle list
+  // Width [px] of a transparent fringe lines and discs get on each side (geometric
+  // antialiasing, as ImGui's). 0 when the scene is multisampled; 1 for single-sample
+  // video frames, where the multisample resolve would cost more than the whole frame.
+  float feather = 0;
 
   void fillTriangle(Point2 a, Point2 b, Point2 c, Rgba8 ca, Rgba8 cb, Rgba8 cc);
   void fillTriangle(Point2 a, Point2 b, Point2 c, Rgba8 color) { fillTriangle(a, b, c, color, color, color); }
@@ -27,7 +31,8 @@ struct Canvas {
   // Mitred joins (a bevel where the mitre would exceed 2 widths); butt ends.
   void polyline(const std::vector<Point2>& points, float width, Rgba8 color, bool closed = false);
   // One colour per point, interpolated along the line (e.g. a fading orbit trace).
-  void polyline(const std::vector<Point2>& points, const std::vector<Rgba8>& colors, float width);
+  void polyline(const std::vector<Point2>& points, const std::vector<Rgba8>& colors, float width,
+                bool closed = false);
   void dashedPolyline(const std::vector<Point2>& points, float width, Rgba8 color, float dash, float gap);
   void circle(Point2 centre, float radius, float width, Rgba8 color);
 };

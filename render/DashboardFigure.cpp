@@ -52,6 +52,8 @@ Scene buildDashboardScene(const FontSet& fonts, const DashboardData& d, const Da
   s.width = o.width;
   s.height = o.height;
   s.dpi = o.dpi;
+  s.samples = o.multisample ? 4 : 1;
+  s.canvas.feather = s.underlay.feather = o.multisample ? 0.0f : 1.0f;
   const float W = float(o.width), H = float(o.height);
   const float split = std::round(W * 0.60f), mid = std::round(H * 0.53f);
   FieldFigureOptions fo;

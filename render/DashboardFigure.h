@@ -13,6 +13,8 @@ namespace rotorsim {
 struct DashboardOptions {
   int width = 1920, height = 1080;  // [px]; video sizes must be even (yuv420)
   double dpi = 144;
+  // Video frames: one sample per pixel with feathered lines (fast); true: 4x multisampling.
+  bool multisample = false;
 };
 
 Scene buildDashboardScene(const FontSet& fonts, const DashboardData& data, const DashboardOptions& options);

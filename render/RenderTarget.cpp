@@ -8,7 +8,7 @@
 namespace rotorsim {
 
 RenderTarget::RenderTarget(const GlApi& gl, int width, int height, int samples)
-    : gl_(gl), width_(width), height_(height) {
+    : gl_(gl), width_(width), height_(height), requested_(samples) {
   GLint maxSize = 0, maxSamples = 1;
   gl_.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   gl_.GetIntegerv(GL_MAX_SAMPLES, &maxSamples);
@@ -16,13 +16,15 @@ RenderTarget::RenderTarget(const GlApi& gl, int width, int height, int samples)
     throw std::runtime_error("render target " + std::to_string(width) + "x" + std::to_string(height) +
                              ": each side must be in [1, " + std::to_string(maxSize) + "] px");
   samples_ = std::clamp(samples, 1, int(maxSamples));
+  // One sample: a plain (non-multisampled) buffer, read directly, no resolve.
+  const int storageSamples = samples_ > 1 ? samples_ : 0;
 
   gl_.GenRenderbuffers(1, &msColor_);
   gl_.BindRenderbuffer(GL_RENDERBUFFER, msColor_);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_RGBA8, width, height);
   gl_.GenRenderbuffers(1, &msDepth_);
   gl_.BindRenderbuffer(GL_RENDERBUFFER, msDepth_);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, storageSamples, GL_DEPTH_COMPONENT24, width, height);
   gl_.GenFramebuffers(1, &msFbo_);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msFbo_);
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
@@ -30,6 +32,11 @@ RenderTarget::RenderTarget(const GlApi& gl, int width, int height, int samples)
   if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("multisampled framebuffer incomplete");
 
+  if (samples_ == 1) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    rowBuffer_.resize(std::size_t(width) * 4);
+    return;
+  }
   gl_.GenRenderbuffers(1, &resolveColor_);
   gl_.BindRenderbuffer(GL_RENDERBUFFER, resolveColor_);
   gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width, height);
@@ -44,10 +51,10 @@ RenderTarget::RenderTarget(const GlApi& gl, int width, int height, int samples)
 
 RenderTarget::~RenderTarget() {
   gl_.DeleteFramebuffers(1, &msFbo_);
-  gl_.DeleteFramebuffers(1, &resolveFbo_);
+  if (resolveFbo_) gl_.DeleteFramebuffers(1, &resolveFbo_);
   gl_.DeleteRenderbuffers(1, &msColor_);
   gl_.DeleteRenderbuffers(1, &msDepth_);
-  gl_.DeleteRenderbuffers(1, &resolveColor_);
+  if (resolveColor_) gl_.DeleteRenderbuffers(1, &resolveColor_);
 }
 
 void RenderTarget::bind() {
@@ -56,10 +63,14 @@ void RenderTarget::bind() {
 }
 
 void RenderTarget::readPixels(Image& out) {
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
-  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+  if (samples_ > 1) {  // resolve: average the samples of each pixel
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFbo_);
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolveFbo_);
+  } else {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
+  }
   gl_.ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
   out.width = width_;

@@ -21,10 +21,11 @@ class RenderTarget {
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
+  int requestedSamples() const { return requested_; }
 
  private:
   const GlApi& gl_;
-  int width_, height_, samples_;
+  int width_, height_, samples_, requested_;
   GLuint msFbo_ = 0, msColor_ = 0, msDepth_ = 0;
   GLuint resolveFbo_ = 0, resolveColor_ = 0;
   std::vector<std::uint8_t> rowBuffer_;

@@ -290,8 +290,10 @@ void Renderer::render(const Scene& scene, Image& out) {
   context_->makeCurrent();
   Impl& r = *impl_;
   const GlApi& gl = context_->gl();
-  if (!r.target || r.target->width() != scene.width || r.target->height() != scene.height)
-    r.target = std::make_unique<RenderTarget>(gl, scene.width, scene.height, r.samples);
+  const int samples = std::min(scene.samples, r.samples);
+  if (!r.target || r.target->width() != scene.width || r.target->height() != scene.height ||
+      r.target->requestedSamples() != samples)
+    r.target = std::make_unique<RenderTarget>(gl, scene.width, scene.height, samples);
   r.target->bind();
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
@@ -301,7 +303,7 @@ void Renderer::render(const Scene& scene, Image& out) {
   gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
                 scene.background.a / 255.0f);
   gl.ClearDepth(1.0);
-  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Clear(GL_COLOR_BUFFER_BIT);  // depth is cleared by the surfaces that use it
   r.drawCanvas(scene.underlay, scene);
   for (const SurfaceLayer& m : scene.surfaces) r.drawSurface(m, scene);
   for (const FieldLayer& f : scene.fields) r.drawField(f, scene);

@@ -73,6 +73,10 @@ struct TextItem {
 struct Scene {
   int width = 0, height = 0;  // [px]
   double dpi = 300;           // sets the pixel size of points (text, line widths)
+  // Samples per pixel: 4 for print figures; 1 for video frames, whose canvases feather
+  // their edges instead (Canvas::feather), because llvmpipe's resolve alone takes ~20 ms
+  // at 1920 x 1080.
+  int samples = 4;
   Rgba8 background{255, 255, 255, 255};
   Canvas underlay;
   std::vector<SurfaceLayer> surfaces;

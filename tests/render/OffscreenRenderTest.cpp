@@ -30,9 +30,10 @@ TEST(OffscreenContext, EglSurfacelessGivesCoreProfile) {
 
 // A rectangle with pixel-aligned edges covers whole pixels: every sample of a pixel is
 // inside or outside, so the multisample resolve gives the exact colour or the background.
-void expectExactRectangle(ContextBackend backend) {
+void expectExactRectangle(ContextBackend backend, int samples = 4) {
   Renderer renderer(backend);
   Scene s;
+  s.samples = samples;
   s.width = 40;
   s.height = 30;
   s.canvas.fillRect(10, 5, 25, 20, {200, 30, 60, 255});
@@ -52,6 +53,7 @@ void expectExactRectangle(ContextBackend backend) {
 
 TEST(Renderer, FilledRectangleIsPixelExactOsmesa) { expectExactRectangle(ContextBackend::OSMesa); }
 TEST(Renderer, FilledRectangleIsPixelExactEgl) { expectExactRectangle(ContextBackend::EGL); }
+TEST(Renderer, FilledRectangleIsPixelExactSingleSample) { expectExactRectangle(ContextBackend::OSMesa, 1); }
 
 // The colour-bar ramp: a 1 x 256 field of values (k + 0.5)/256 through the map, one pixel
 // per entry, nearest sampling: row y from the top must be exactly table[255 - y].
@@ -127,6 +129,31 @@ TEST(Renderer, ClippedFieldKeepsValuesInPlace) {
   EXPECT_EQ(im.at(15, 2), map(0.35));
   EXPECT_EQ(im.at(25, 2), map(0.6));
   EXPECT_EQ(im.at(35, 2), map(0.85));
+}
+
+}  // namespace
+}  // namespace rotorsim
+
+namespace rotorsim {
+namespace {
+
+// A feathered line (single sample, video frames) keeps its width: summed over a column,
+// the ink of a 3 px line is 3 px (core 2 px opaque + two 1 px ramps of mean 1/2), wherever
+// the line sits between pixel rows.
+TEST(Renderer, FeatheredLineInkEqualsItsWidth) {
+  Renderer renderer;
+  for (float y : {20.0f, 20.3f, 20.5f, 20.85f}) {
+    Scene s;
+    s.width = 40;
+    s.height = 40;
+    s.samples = 1;
+    s.canvas.feather = 1;
+    s.canvas.line({5, y}, {35, y}, 3, {0, 0, 0, 255});
+    const Image im = renderer.render(s);
+    double ink = 0;
+    for (int row = 0; row < 40; ++row) ink += (255 - im.at(20, row).r) / 255.0;
+    EXPECT_NEAR(ink, 3.0, 0.02) << "line at y = " << y;  // 8-bit rounding of a few pixels
+  }
 }
 
 }  // namespace
