@@ -62,7 +62,7 @@ JournalBenchmarkSpec baseSpec(const JournalOptions& o) {
                      ": not in this build (CVODE needs ROTORSIM_WITH_SUNDIALS); use ros2");
   if (!(o.rtol >= 1e-10 && o.rtol <= 1e-1))
     throw InputError("validate journal: --rtol = " + std::to_string(o.rtol) + ": must be in [1e-10, 0.1]");
-  s.integrator.relativeTolerance = o.rtol;
+  s.integrator = JournalBenchmarkSpec::defaultIntegratorOptions(o.rtol);
   return s;
 }
 

@@ -11,11 +11,12 @@
 
 namespace rotorsim {
 
-IntegratorOptions JournalBenchmarkSpec::defaultIntegratorOptions() {
+IntegratorOptions JournalBenchmarkSpec::defaultIntegratorOptions(double relativeTolerance) {
   IntegratorOptions o;
-  o.relativeTolerance = 1e-4;
+  o.relativeTolerance = relativeTolerance;
   // X, Y are O(1); dX/dT, dY/dT reach O(10) when the load pulses (width 0.035 in T).
-  o.absoluteTolerances = {1e-5, 1e-5, 1e-3, 1e-3};
+  const double a = relativeTolerance / 1e-4;
+  o.absoluteTolerances = {1e-5 * a, 1e-5 * a, 1e-3 * a, 1e-3 * a};
   o.initialStep = 1e-7;  // the journal starts at rest; the squeeze time scale is ~1e-4
   o.maxStep = 0.005;     // the load pulses have a width of 0.035 in T (Eq. 14)
   // ROS2 is a W-method: a Jacobian reused over 5 steps keeps its order and halves the film

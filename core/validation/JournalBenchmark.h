@@ -44,7 +44,9 @@ struct JournalBenchmarkSpec {
   IntegratorMethod method = IntegratorMethod::Rosenbrock2;
   IntegratorOptions integrator = defaultIntegratorOptions();
 
-  static IntegratorOptions defaultIntegratorOptions();
+  // Error control for the benchmark's state (X, Y, dX/dT, dY/dT) at a relative tolerance;
+  // the absolute tolerances scale with it.
+  static IntegratorOptions defaultIntegratorOptions(double relativeTolerance = 1e-4);
 };
 
 // The scales of the dimensionless benchmark (MODEL.md §7).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/dynamics/Ros2Integrator.h"
+#include "core/dynamics/TimeIntegrator.h"
 
 namespace rotorsim {
 namespace {
@@ -35,6 +36,18 @@ struct SpringDamper final : OdeSystem {
   }
 };
 
+// Largest error in x against the closed form at the outputs t = 0.5, 1, ..., tEnd.
+double maxErrorAtOutputs(TimeIntegrator& in, const SpringDamper& s, double tEnd) {
+  const std::vector<double> y0 = {1.0, 0.0};
+  in.initialize(0.0, y0);
+  double worst = 0.0;
+  for (double t = 0.5; t <= tEnd + 1e-12; t += 0.5) {
+    in.advanceTo(t);
+    worst = std::max(worst, std::abs(in.state()[0] - s.exact(t, 1.0, 0.0)));
+  }
+  return worst;
+}
+
 double integrateTo(OdeSystem& sys, const IntegratorOptions& o, std::vector<double> y0, double tEnd,
                    IntegratorStatistics* stats = nullptr) {
   Ros2Integrator in(sys, o);
@@ -45,7 +58,7 @@ double integrateTo(OdeSystem& sys, const IntegratorOptions& o, std::vector<doubl
 }
 
 // Stiff: roots -1e-3 and -1e3 (c^2 >> 4mk), forced at Omega = 1. Source: the closed form
-// above. A second-order method whose step is set by a first-order error estimate
+// above, compared at 40 output times. A second-order method whose step is set by a first-order error estimate
 // (|err| ~ h^2) has a global error proportional to the tolerance (Hairer & Wanner,
 // Solving ODEs II, Sect. IV.8), so 100x tighter must give at least 10x smaller errors.
 TEST(Ros2Integrator, StiffSpringDamperMatchesClosedFormAndErrorFallsWithTolerance) {
@@ -54,15 +67,14 @@ TEST(Ros2Integrator, StiffSpringDamperMatchesClosedFormAndErrorFallsWithToleranc
   s.k = 1.0;
   s.F = 1.0;
   const double tEnd = 20.0;
-  const double exact = s.exact(tEnd, 1.0, 0.0);
   std::vector<double> errors;
   for (double tol : {1e-2, 1e-4, 1e-6}) {
     IntegratorOptions o;
     o.relativeTolerance = tol;
     o.absoluteTolerance = tol * 1e-2;
-    IntegratorStatistics st;
-    const double x = integrateTo(s, o, {1.0, 0.0}, tEnd, &st);
-    errors.push_back(std::abs(x - exact));
+    Ros2Integrator in(s, o);
+    errors.push_back(maxErrorAtOutputs(in, s, tEnd));
+    const IntegratorStatistics st = in.statistics();
     // L-stability: an explicit method would need h < 2/|lambda_max| = 2e-3, i.e. 1e4
     // steps; the stiff mode must not limit the step (the forcing, period 2 pi, does).
     if (tol == 1e-2) {
@@ -207,6 +219,42 @@ TEST(Ros2Integrator, RecoversFromFailingRightHandSide) {
   EXPECT_NEAR(in.state()[0], std::exp(-1.0), 1e-3);
   EXPECT_GT(in.statistics().failedRhs, 0);
 }
+
+#ifdef ROTORSIM_WITH_SUNDIALS
+// The same stiff closed form through CVODE (BDF), behind the same interface, with the same
+// onAccepted contract. Source: SpringDamper::exact; global error falling with the tolerance.
+TEST(CvodeIntegrator, StiffSpringDamperMatchesClosedForm) {
+  SpringDamper s;
+  s.c = 1000.0;
+  s.F = 1.0;
+  std::vector<double> errors;
+  for (double tol : {1e-4, 1e-6, 1e-8}) {
+    IntegratorOptions o;
+    o.relativeTolerance = tol;
+    o.absoluteTolerance = tol * 1e-2;
+    auto in = makeTimeIntegrator(IntegratorMethod::CvodeBdf, s, o);
+    errors.push_back(maxErrorAtOutputs(*in, s, 20.0));
+    EXPECT_EQ(in->time(), 20.0);
+  }
+  EXPECT_LT(errors[0], 1e-2);
+  EXPECT_LT(errors[1], errors[0] / 10.0);
+  EXPECT_LT(errors[2], errors[1] / 10.0);
+}
+
+TEST(CvodeIntegrator, OnAcceptedOncePerAcceptedStep) {
+  Recorder r;
+  IntegratorOptions o;
+  o.relativeTolerance = 1e-5;
+  auto in = makeTimeIntegrator(IntegratorMethod::CvodeBdf, r, o);
+  const std::vector<double> y0 = {1e-3, 0.0};
+  in->initialize(0.0, y0);
+  for (int k = 1; k <= 10; ++k) in->advanceTo(0.1 * k);
+  EXPECT_EQ(r.accepted, in->statistics().steps);
+  EXPECT_TRUE(r.monotone);
+  EXPECT_EQ(r.rhsBefore, 0);
+  EXPECT_NEAR(r.sumDt, 1.0, 1e-12);
+}
+#endif
 
 }  // namespace
 }  // namespace rotorsim
