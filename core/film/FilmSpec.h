@@ -47,6 +47,9 @@ struct SupplyHoles {
   int count = 0;
   double diameter = 0.0;     // [m]
   double firstAngle = 0.0;   // angle of hole 0 in the body's frame [rad]
+  // Holes at arbitrary angles in the body's frame [rad]; when given, they replace the
+  // `count` equally spaced holes from `firstAngle`.
+  std::vector<double> angles;
   bool onOuterBody = true;   // holes turn with the outer body (ring bore) or the inner
   double pressure = 0.0;     // pressure at the hole mouths [Pa, absolute]
 };

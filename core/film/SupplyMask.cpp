@@ -132,8 +132,11 @@ void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k,
   for (const SupplyHoles& holes : spec.supply.holes) {
     const double bodyAngle = holes.onOuterBody ? k.outerAngle : k.innerAngle;
     const double r = 0.5 * holes.diameter;
-    for (int n = 0; n < holes.count; ++n) {
-      const double centre = holes.firstAngle + bodyAngle + kTwoPi * n / holes.count;
+    const bool listed = !holes.angles.empty();
+    const int count = listed ? static_cast<int>(holes.angles.size()) : holes.count;
+    for (int n = 0; n < count; ++n) {
+      const double local = listed ? holes.angles[n] : holes.firstAngle + kTwoPi * n / holes.count;
+      const double centre = local + bodyAngle;
       auto x = [&](int i) { return R * wrapAngle(g.phiCentre(i) - centre); };
       auto inside = [&](int i, int j) {
         const double xi = x(i), z = g.zCentre(j);

@@ -9,6 +9,10 @@
 
 #include "tests/core/film/FilmTestSupport.h"
 
+// The replacements below pair malloc with free; GCC cannot see that new and delete are both
+// replaced and warns about a mismatch that is not there.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace {
 std::atomic<long> gAllocations{0};
 std::atomic<bool> gCounting{false};
