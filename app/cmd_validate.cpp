@@ -5,6 +5,7 @@
 // eccentricity per cycle, two-phase against Elrod over cycle 3, integrator counters).
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -142,11 +143,20 @@ int runJournal(const JournalOptions& o) {
     results.emplace(m, std::move(r));
   }
   const auto tp = results.find(CavitationModel::TwoPhase), el = results.find(CavitationModel::Elrod);
-  if (tp != results.end() && el != results.end() && base.cycles >= 3)
-    summary["max_relative_difference_cycle3"] =
-        maxRelativeEccentricityDifference(tp->second.samples, el->second.samples, 3);
-  else
+  if (tp != results.end() && el != results.end() && base.cycles >= 3) {
+    const std::vector<JournalSample>&a = tp->second.samples, &b = el->second.samples;
+    summary["max_relative_difference_cycle3"] = maxRelativeEccentricityDifference(a, b, 3);
+    // The same comparison as an absolute difference of the eccentricity ratio (it is
+    // already relative to the clearance): the relative one peaks where e is small.
+    double worst = 0.0;
+    for (size_t i = 0; i < a.size(); ++i)
+      if (a[i].T >= 2.0 - 1e-9 && a[i].T <= 3.0 + 1e-9)
+        worst = std::max(worst, std::abs(a[i].eccentricity - b[i].eccentricity));
+    summary["max_abs_eccentricity_difference_cycle3"] = worst;
+  } else {
     summary["max_relative_difference_cycle3"] = nullptr;
+    summary["max_abs_eccentricity_difference_cycle3"] = nullptr;
+  }
   summary["paper_max_relative_difference_cycle3"] = 0.064;
   std::ofstream f(o.out + "/summary.json");
   f << summary.dump(2) << "\n";

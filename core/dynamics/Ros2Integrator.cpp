@@ -115,21 +115,27 @@ void Ros2Integrator::advanceTo(double tOut) {
     }
     if (h_ <= 0.0) h_ = initialStep();
     if (options_.maxStep > 0) h_ = std::min(h_, options_.maxStep);
-    // Cut the step at tOut; a cut of less than 1e-10 of a step would leave a sliver.
+    // End the step at tOut when it would pass it or stop within 10 % of a step short of
+    // it: such a sliver of a step is needlessly hard for a film (a tiny dt makes the time
+    // term dominate its Newton iteration).
     double h = h_;
     bool cut = false;
-    if (t_ + h >= tOut - 1e-10 * h) {
+    if (t_ + 1.1 * h >= tOut) {
       h = tOut - t_;
       cut = true;
     }
     if (jacobianAge_ < 0 || jacobianAge_ >= options_.jacobianReuse) {
       if (!computeJacobian(t_ + h)) {
-        // Treated like a failed stage: a shorter step.
-        ++stats_.rejectedSteps;
-        h_ = 0.25 * h;
-        if (h_ < minStep)
-          throw IntegrationError(fmt::format("ros2: Jacobian fails at t = {:.6g} for every step size", t_));
-        continue;
+        if (stats_.jacobianEvaluations > 0) {
+          // A W-method keeps its order with any matrix: carry on with the last Jacobian.
+          jacobianAge_ = 0;
+        } else {
+          ++stats_.rejectedSteps;  // none yet: treated like a failed stage, a shorter step
+          h_ = 0.25 * h;
+          if (h_ < minStep)
+            throw IntegrationError(fmt::format("ros2: Jacobian fails at t = {:.6g} for every step size", t_));
+          continue;
+        }
       }
     }
     w_ = -kGamma * h * jac_;

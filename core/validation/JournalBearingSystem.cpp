@@ -12,6 +12,8 @@ namespace {
 // kink when the time term dominates by more than ~1e8 (measured on the flooded start at
 // 32x8 and 128x16: 1e-9 fails after 60 iterations, 1e-7 converges in 4).
 constexpr double kFrozenStep = 1e-7;
+// Largest scaled film residual a trial state may end with (see rhs).
+constexpr double kUsableResidual = 1e-7;
 // Beyond this eccentricity the gap closes at some angle: no film solve.
 constexpr double kMaxEccentricity = 0.999;
 }  // namespace
@@ -58,7 +60,10 @@ bool JournalBearingSystem::rhs(double T, std::span<const double> y, std::span<do
   } else {
     const FilmResult& r = solver_.step(kinematics(y), (dT > 0.0 ? dT : kFrozenStep) * scales_.time);
     ++filmSolves_;
-    if (!r.converged) return false;
+    // The film's Newton aims at stepTolerance (1e-9, journalFilmSpec); a solve that stalls
+    // short of it but below kUsableResidual still serves: its force is off by ~1e-7
+    // relative, far below the integrator's tolerances.
+    if (!r.converged && !(r.residualNorm <= kUsableResidual)) return false;
     f = filmForce(r);
   }
   const LoadVector w = journalLoad(T);
@@ -73,7 +78,7 @@ bool JournalBearingSystem::rhs(double T, std::span<const double> y, std::span<do
 void JournalBearingSystem::onAccepted(double T, std::span<const double> y, double dT) {
   accepted_ = solver_.step(kinematics(y), dT * scales_.time);
   ++filmSolves_;
-  if (!accepted_.converged) ++nonConverged_;
+  if (!accepted_.converged && !(accepted_.residualNorm <= kUsableResidual)) ++nonConverged_;
   solver_.acceptStep();
   lastAcceptedTime_ = T;
   std::copy(y.begin(), y.end(), acceptedState_.begin());

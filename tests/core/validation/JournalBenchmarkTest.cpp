@@ -1,6 +1,6 @@
 // The journal benchmark (paper Sect. 2.4, MODEL.md §7): its scales, its load, the groove
 // construction, and the motion (periodic, two-phase against Elrod). The motion tests run a
-// coarse grid (32x8) and a loose tolerance to stay fast; `rotorsim validate journal` runs
+// coarse grid (32x8) to stay fast; `rotorsim validate journal` runs
 // the fine case (numbers in the README notes).
 #include <gtest/gtest.h>
 
@@ -66,8 +66,9 @@ JournalBenchmarkSpec coarse(CavitationModel m, int cycles) {
   s.cellsAxial = 8;
   s.cycles = cycles;
   s.samplesPerCycle = 100;
-  s.integrator.relativeTolerance = 1e-3;
-  for (double& a : s.integrator.absoluteTolerances) a *= 10.0;
+  // 1e-4: the comparison below is converged in time there (6.455 % at 1e-4 and 1e-5;
+  // 5.6 % at 1e-3, where the fast crossing near the centre is not resolved).
+  s.integrator = JournalBenchmarkSpec::defaultIntegratorOptions(1e-4);
   return s;
 }
 
@@ -92,7 +93,7 @@ TEST(JournalBenchmark, MotionBecomesPeriodic) {
 // Paper Sect. 2.4: two-phase against the Elrod reference differ "at most 6.4 %" in the third
 // load cycle (relative difference of the eccentricity). Our pointwise relative difference
 // |e_tp - e_el| / e_el peaks where the journal crosses near the centre (T = 2.2, e ~ 0.4):
-// 6.47 % (32x8), 6.57 % (64x8), 6.66 % (128x16), insensitive to the time tolerance. The
+// 6.46 % (32x8), 6.57 % (64x8), 6.65 % (128x16), the same at rtol 1e-4 and 1e-5. The
 // paper's reference is another Elrod code ([28], regularised) and its metric is not stated,
 // so the assertion is the paper's value to within a quarter of itself (not a fit: our
 // number is reported as measured, slightly above 6.4 %).
