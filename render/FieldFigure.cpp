@@ -101,13 +101,24 @@ void drawPanel(Scene& scene, const FontSet& fonts, const FilmSpec& spec, const F
   }
 
   // Line of minimum gap: white dashes on a black halo, so it shows on every map colour.
+  // Drawn also one period to the left and right: near 0° it then shows at 360° too.
   if (!minGapPhi.empty()) {
-    std::vector<Point2> line;
-    for (int j = 0; j < nZ; ++j) line.push_back({axes.px(minGapPhi[j]), cellY(j)});
-    line.front().y = axes.area.y1;
-    line.back().y = axes.area.y0;
-    scene.canvas.polyline(line, std::max(1.0f, scene.px(1.6f)), kBlack);
-    scene.canvas.dashedPolyline(line, std::max(1.0f, scene.px(0.8f)), kWhite, scene.px(3), scene.px(2));
+    for (double shift : {-360.0, 0.0, 360.0}) {
+      std::vector<Point2> line;
+      const float inset = scene.px(1.2f);  // a line at 0° or 360° is moved off the frame line
+      for (int j = 0; j < nZ; ++j) {
+        float x = axes.px(minGapPhi[j] + shift);
+        if (std::abs(x - axes.area.x0) < inset) x = axes.area.x0 + inset;
+        if (std::abs(x - axes.area.x1) < inset) x = axes.area.x1 - inset;
+        line.push_back({x, cellY(j)});
+      }
+      line.front().y = axes.area.y1;
+      line.back().y = axes.area.y0;
+      for (const auto& piece : clipPolyline(line, axes.area)) {
+        scene.canvas.polyline(piece, std::max(1.0f, scene.px(1.6f)), kBlack);
+        scene.canvas.dashedPolyline(piece, std::max(1.0f, scene.px(0.8f)), kWhite, scene.px(3), scene.px(2));
+      }
+    }
   }
 
   // The extreme value's cell: a white cross on a black halo.
