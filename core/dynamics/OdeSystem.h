@@ -22,6 +22,15 @@ class OdeSystem {
   // step, so a recoverable failure must not throw. t >= the last accepted time.
   virtual bool rhs(double t, std::span<const double> y, std::span<double> ydot) = 0;
 
+  // Optional: the Jacobian df/dy at (t, y), n x n, column-major (J[i + n j] = df_i/dy_j),
+  // given f = f(t, y). Return false (the default) to let the integrator difference f.
+  // A rotor provides its structural part in closed form and differences only the film
+  // forces over the few bearing states, instead of n film solves per Jacobian.
+  virtual bool jacobian(double t, std::span<const double> y, std::span<const double> f, std::span<double> J) {
+    (void)t, (void)y, (void)f, (void)J;
+    return false;
+  }
+
   // The integrator accepted the step of length dt that ends at (t, y). A system with a
   // history (films) advances it here; the default has none.
   virtual void onAccepted(double t, std::span<const double> y, double dt) {

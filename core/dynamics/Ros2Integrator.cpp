@@ -59,6 +59,12 @@ bool Ros2Integrator::computeJacobian(double t) {
   // zero-length film step (fraction frozen), whereas at t_n + h it responds the way the
   // step will see it. Any matrix keeps ROS2's order; this one keeps it stable too.
   if (!evaluate(t, y_, fJac_)) return false;
+  const size_t n = static_cast<size_t>(n_);
+  if (system_.jacobian(t, {y_.data(), n}, {fJac_.data(), n}, {jac_.data(), n * n})) {
+    ++stats_.jacobianEvaluations;
+    jacobianAge_ = 0;
+    return jac_.allFinite();
+  }
   yStage_ = y_;
   for (int j = 0; j < n_; ++j) {
     const double scale = std::max(std::abs(y_[j]), atol_[j] / options_.relativeTolerance);

@@ -86,6 +86,40 @@ TEST(Ros2Integrator, StiffSpringDamperMatchesClosedFormAndErrorFallsWithToleranc
   EXPECT_LT(errors[2], errors[1] / 10.0);
 }
 
+// The system's own Jacobian (OdeSystem::jacobian) replaces the difference quotients: the
+// same closed form is met with n fewer rhs calls per Jacobian. Source: SpringDamper::exact.
+struct SpringDamperWithJacobian final : OdeSystem {
+  SpringDamper s;
+  int dimension() const override { return 2; }
+  bool rhs(double t, std::span<const double> y, std::span<double> yd) override { return s.rhs(t, y, yd); }
+  bool jacobian(double, std::span<const double>, std::span<const double>, std::span<double> J) override {
+    J[0] = 0.0, J[1] = -s.k / s.m, J[2] = 1.0, J[3] = -s.c / s.m;  // column-major
+    return true;
+  }
+};
+
+TEST(Ros2Integrator, UsesTheSystemsJacobian) {
+  SpringDamperWithJacobian a;
+  a.s.c = 1000.0;
+  a.s.F = 1.0;
+  IntegratorOptions o;
+  o.relativeTolerance = 1e-5;
+  o.absoluteTolerance = 1e-7;
+  Ros2Integrator in(a, o);
+  const double err = maxErrorAtOutputs(in, a.s, 20.0);
+  const IntegratorStatistics st = in.statistics();
+  // rhs calls: f(t_n, y_n) once per step started (the initial state and every accepted
+  // one but the last), the second stage once per attempted step, the base f(t_n + h, y_n)
+  // once per Jacobian, and no columns (the difference quotients add n = 2 per Jacobian).
+  EXPECT_EQ(st.rhsEvaluations, st.steps + (st.steps + st.rejectedSteps) + st.jacobianEvaluations);
+  Ros2Integrator fd(a.s, o);
+  const double errFd = maxErrorAtOutputs(fd, a.s, 20.0);
+  const IntegratorStatistics sf = fd.statistics();
+  EXPECT_EQ(sf.rhsEvaluations, sf.steps + (sf.steps + sf.rejectedSteps) + 3 * sf.jacobianEvaluations);
+  EXPECT_LT(err, 1e-4);
+  EXPECT_NEAR(err, errFd, 0.1 * errFd);  // the same method; FD Jacobian differs by ~1e-6
+}
+
 // Lightly damped oscillator, omega = 2 pi, zeta = 0.02: the energy E = (v^2 + w^2 x^2)/2
 // decays on average like exp(-2 zeta w t); over whole periods the closed form gives the
 // ratio exactly. Source: the closed form of SpringDamper::exact (underdamped roots).
