@@ -29,6 +29,21 @@ void BM_DashboardFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_DashboardFrame)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+// The same frame with 4x multisampling instead of feathered lines (the print path): the
+// price of llvmpipe's multisample rasterisation and resolve at 1080p.
+void BM_DashboardFrameMultisampled(benchmark::State& state) {
+  const DashboardData data = dashboardExample(0.7);
+  DashboardOptions options;
+  options.multisample = true;
+  Image frame;
+  renderDashboard(renderer(), data, options, frame);
+  for (auto _ : state) {
+    renderDashboard(renderer(), data, options, frame);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
+}
+BENCHMARK(BM_DashboardFrameMultisampled)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 // The CPU part alone: building the Scene (ticks, contours, polylines, text items).
 void BM_DashboardLayout(benchmark::State& state) {
   const DashboardData data = dashboardExample(0.7);

@@ -33,6 +33,16 @@ TEST(GoldenFigure, Field) {
   testing::expectMatchesGolden("field", fig.image, fig.metadata);
 }
 
+// Gauge pressure p - p_amb on the diverging map, centred on ambient.
+TEST(GoldenFigure, FieldGauge) {
+  const FilmExample film = ocvirkFilm(64, 16, 0.7, 120.0);
+  FieldFigureOptions o;
+  o.size = goldenSize();
+  o.gaugePressure = true;
+  const Figure fig = renderFieldFigure(sharedRenderer(), film.spec, film.result, o);
+  testing::expectMatchesGolden("field-gauge", fig.image, fig.metadata);
+}
+
 TEST(GoldenFigure, Surface) {
   const FilmExample film = ocvirkFilm();
   const Figure fig = renderSurfaceFigure(sharedRenderer(), film.spec, film.result, goldenSize());
