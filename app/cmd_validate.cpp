@@ -2,7 +2,8 @@
 // MODEL.md §7): a rigid journal under the load cycle of an engine main bearing, integrated
 // over N load cycles for each cavitation model. Writes DIR/journal_<model>.csv (T, X, Y,
 // eccentricity, p_max_Pa, h_min_m at fixed output times) and DIR/summary.json (maximum
-// eccentricity per cycle, two-phase against Elrod over cycle 3, integrator counters).
+// eccentricity per cycle, two-phase against Elrod over cycle 3, integrator counters). The
+// CSV also carries the film force (Fig. 9) and the smallest lubricant fraction.
 #include <unistd.h>
 
 #include <algorithm>
@@ -122,9 +123,14 @@ int runJournal(const JournalOptions& o) {
     std::fprintf(stderr, "%srotorsim validate journal: %-16s %d cycles, %ld steps (%ld rejected), %ld film solves, %.1f s\n",
                  tty ? "\r" : "", name, spec.cycles, r.statistics.steps, r.statistics.rejectedSteps, r.filmSolves, wall);
     {
-      CsvWriter csv(o.out + "/journal_" + name + ".csv", {"T", "X", "Y", "eccentricity", "p_max_Pa", "h_min_m"});
+      // The six columns of the benchmark, then the film force on the journal (dimensionless,
+      // F / F_s in the benchmark's frame, paper Fig. 9) and the smallest lubricant fraction.
+      CsvWriter csv(o.out + "/journal_" + name + ".csv",
+                    {"T", "X", "Y", "eccentricity", "p_max_Pa", "h_min_m", "film_force_X", "film_force_Y",
+                     "lubricant_fraction_min"});
       for (const JournalSample& s : r.samples) {
-        const double row[] = {s.T, s.X, s.Y, s.eccentricity, s.maxPressure, s.minGap};
+        const double row[] = {s.T,      s.X,      s.Y,          s.eccentricity, s.maxPressure,
+                              s.minGap, s.forceX, s.forceY, s.minFraction};
         csv.writeRow(row);
       }
     }
