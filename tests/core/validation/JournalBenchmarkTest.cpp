@@ -85,6 +85,17 @@ TEST(JournalBenchmark, MotionBecomesPeriodic) {
     EXPECT_EQ(r.filmNonConverged, 0) << cavitationModelName(m);
     // Ausas, Jai & Buscaglia (2009) and the paper's Fig. 8 show the journal near the wall in
     // the periodic regime (eccentricity maxima of about 0.8-0.9+); not a tight reference.
+    // Newton's second law with M = 1e-6 (MODEL.md §7): at the load peak (T = 3.5) the
+    // journal's inertia is negligible, so the film force balances the load, W + f = M X''.
+    // M |X''| from the samples' second difference is ~1e-6 * 1e2, i.e. ~1 % of |W| = 0.01.
+    const JournalSample& peak = r.samples[350];
+    const LoadVector w = journalLoad(peak.T);
+    const double xdd = (r.samples[351].X - 2 * peak.X + r.samples[349].X) / 1e-4;
+    const double ydd = (r.samples[351].Y - 2 * peak.Y + r.samples[349].Y) / 1e-4;
+    const double M = journalScales(coarse(m, 1)).mass;
+    EXPECT_NEAR(w.x + peak.forceX, M * xdd, 0.003 * std::hypot(w.x, w.y)) << cavitationModelName(m);
+    EXPECT_NEAR(w.y + peak.forceY, M * ydd, 0.003 * std::hypot(w.x, w.y)) << cavitationModelName(m);
+    EXPECT_LT(std::hypot(w.x + peak.forceX, w.y + peak.forceY), 0.02 * std::hypot(w.x, w.y));
     EXPECT_GT(r.maxEccentricityPerCycle[3], 0.8);
     EXPECT_LT(r.maxEccentricityPerCycle[3], 0.97);
   }
