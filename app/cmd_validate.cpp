@@ -11,10 +11,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,11 +26,14 @@
 #include "core/io/CsvWriter.h"
 #include "core/validation/JournalBenchmark.h"
 
+#include <toml++/toml.h>
+
 namespace rotorsim::app {
 
 namespace {
 
 struct JournalOptions {
+  std::string config;  // TOML file (assets/validation_journal.toml); empty: built-in defaults
   std::vector<std::string> models;
   int cycles = 5;
   std::string grid = "128x16";
@@ -38,8 +44,65 @@ struct JournalOptions {
   int samples = 200;
 };
 
+// Reads the case's physical values from a TOML file: every key known, every value in range,
+// errors as "file:line: key = value: must be ...".
+void readConfig(const std::string& path, JournalBenchmarkSpec& s) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+  } catch (const std::exception&) {
+    throw InputError("validate journal: --config = " + path + ": cannot read this file");
+  }
+  struct Key {
+    const char* table;
+    const char* name;
+    double* target;
+    double scale, lo, hi;  // value * scale -> SI; allowed range in the file's unit (open)
+    const char* unit;
+  };
+  const double rpmToHz = 1.0 / 60.0;
+  const Key keys[] = {
+      {"bearing", "diameter_mm", &s.diameter, 1e-3, 0.0, 1e4, "mm"},
+      {"bearing", "relative_clearance", &s.relativeClearance, 1.0, 0.0, 0.1, "-"},
+      {"bearing", "half_width_over_circumference", &s.halfWidthRatio, 1.0, 0.0, 10.0, "-"},
+      {"bearing", "groove_pressure_MPa", &s.groovePressure, 1e6, 0.0, 1e3, "MPa, absolute"},
+      {"bearing", "ambient_pressure_MPa", &s.ambientPressure, 1e6, 0.0, 1e3, "MPa, absolute"},
+      {"oil", "viscosity_mPa_s", &s.viscosity, 1e-3, 0.0, 1e7, "mPa s"},
+      {"oil", "temperature_K", &s.temperature, 1.0, 200.0, 700.0, "K"},
+      {"journal", "mass_kg", &s.mass, 1.0, 0.0, 1e6, "kg"},
+      {"journal", "speed_rpm", &s.speed, rpmToHz, 0.0, 1e7, "rpm"},
+      {"journal", "start_X", &s.startX, 1.0, -0.95, 0.95, "-"},
+      {"journal", "start_Y", &s.startY, 1.0, -0.95, 0.95, "-"},
+  };
+  std::set<std::string> known;
+  for (const Key& k : keys) {
+    known.insert(std::string(k.table) + "." + k.name);
+    const toml::node* n = root.at_path(std::string(k.table) + "." + k.name).node();
+    if (!n) continue;  // keep the built-in default
+    const std::string where = fmt::format("{}:{}: {}.{}", path, n->source().begin.line, k.table, k.name);
+    const std::optional<double> v = n->value<double>();
+    if (!v) throw InputError(where + ": must be a number [" + k.unit + "]");
+    if (!(*v > k.lo && *v < k.hi))
+      throw InputError(fmt::format("{} = {}: must be in ({}, {}) [{}]", where, *v, k.lo, k.hi, k.unit));
+    *k.target = *v * k.scale;
+  }
+  for (const auto& [tname, tnode] : root) {
+    const toml::table* t = tnode.as_table();
+    if (!t) throw InputError(fmt::format("{}:{}: {}: must be a table", path, tnode.source().begin.line, tname.str()));
+    for (const auto& [kname, knode] : *t)
+      if (!known.count(std::string(tname.str()) + "." + std::string(kname.str())))
+        throw InputError(fmt::format("{}:{}: {}.{}: unknown key", path, knode.source().begin.line, tname.str(),
+                                     kname.str()));
+  }
+  if (!(s.groovePressure >= s.ambientPressure))
+    throw InputError(path + ": bearing.groove_pressure_MPa: must be >= bearing.ambient_pressure_MPa");
+}
+
 JournalBenchmarkSpec baseSpec(const JournalOptions& o) {
   JournalBenchmarkSpec s;
+  if (!o.config.empty()) readConfig(o.config, s);
   int nphi = 0, nz = 0;
   char extra = 0;
   if (std::sscanf(o.grid.c_str(), "%dx%d%c", &nphi, &nz, &extra) != 2 || nphi < 16 || nphi > 4096 || nz < 4 ||
@@ -181,6 +244,9 @@ void registerValidateCommand(CLI::App& app, CommandAction& run) {
       "journal",
       "Paper Sect. 2.4: rigid journal (3.21 kg) in a grooved journal bearing (d = 25 mm, c = 20 um, "
       "4000 rpm) under an engine main-bearing load cycle; writes OUT/journal_<model>.csv and OUT/summary.json");
+  c->add_option("--config", o->config,
+                "Case file (TOML, units in the key names), e.g. assets/validation_journal.toml; "
+                "default: the built-in Table 4 values");
   c->add_option("--model", o->models,
                 "Cavitation model, repeatable: two-phase, elrod, half-sommerfeld (default: all three)");
   c->add_option("--cycles", o->cycles, "Load cycles to integrate (one per revolution, 15 ms) [-]")

@@ -46,3 +46,9 @@ rotorsim_cli_test(validate.odd_grid 2 "--grid = 64x7: must be NPHIxNZ" validate 
 rotorsim_cli_test(validate.small_grid 2 "--grid = 8x2: must be NPHIxNZ" validate journal --grid 8x2)
 rotorsim_cli_test(validate.unwritable_out 2 "--out = /proc/rotorsim: cannot create"
   validate journal --cycles 1 --grid 32x8 --out /proc/rotorsim)
+rotorsim_cli_test(validate.config_file 0 "max_eccentricity_per_cycle"
+  validate journal --config ${PROJECT_SOURCE_DIR}/assets/validation_journal.toml --model elrod --cycles 1
+  --grid 32x8 --out ${CMAKE_CURRENT_BINARY_DIR}/validate_journal_config)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/validate_bad.toml "[oil]\nviscosity_mPa_s = -7.5\n")
+rotorsim_cli_test(validate.config_bad_value 2 "validate_bad.toml:2: oil.viscosity_mPa_s = -7.5: must be in"
+  validate journal --config ${CMAKE_CURRENT_BINARY_DIR}/validate_bad.toml)
