@@ -4,6 +4,7 @@
 // the fine case (numbers in the README notes).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -115,6 +116,28 @@ TEST(JournalBenchmark, TwoPhaseAgainstElrodInTheThirdCycle) {
   EXPECT_NEAR(d, 0.064, 0.016);
   // Both models reach the same maximum eccentricity in cycle 3 to within 1 % (Fig. 8b).
   EXPECT_NEAR(tp.maxEccentricityPerCycle[2], el.maxEccentricityPerCycle[2], 0.01 * el.maxEccentricityPerCycle[2]);
+}
+
+// Paper Sect. 2.4: starting from the stationary film "there is a cavitation area at the very
+// beginning, so the bearing reacts softer and larger eccentricities occur" than from the
+// fully flooded start of the benchmark. Over T <= 0.15 (before the first load pulse) the
+// stationary start must drift further out, and by cycle 3 both starts must agree (the
+// initial condition decays): within 1 % of the clearance.
+TEST(JournalBenchmark, StationaryStartIsSofterAtFirstAndForgottenLater) {
+  auto earlyMax = [](const JournalBenchmarkResult& r) {
+    double m = 0.0;
+    for (const JournalSample& s : r.samples)
+      if (s.T <= 0.15 + 1e-9) m = std::max(m, s.eccentricity);
+    return m;
+  };
+  JournalBenchmarkSpec flooded = coarse(CavitationModel::TwoPhase, 3), stationary = flooded;
+  stationary.start = JournalStart::Stationary;
+  const JournalBenchmarkResult a = runJournalBenchmark(flooded), b = runJournalBenchmark(stationary);
+  EXPECT_GT(earlyMax(b), earlyMax(a) + 0.01);
+  double late = 0.0;
+  for (size_t i = 0; i < a.samples.size(); ++i)
+    if (a.samples[i].T >= 2.0) late = std::max(late, std::abs(a.samples[i].eccentricity - b.samples[i].eccentricity));
+  EXPECT_LT(late, 0.01);
 }
 
 }  // namespace
