@@ -91,7 +91,8 @@ void drawPressureSurface(Scene& scene, const FontSet& fonts, PixelRect outer, co
   for (std::size_t k = 0; k < p.size(); ++k) p[k] = r.pressure[k] * 1e-6;
   const double pLo = std::min(*std::min_element(p.begin(), p.end()), pAmb);
   const double pHiData = *std::max_element(p.begin(), p.end());
-  const Ticks pt = looseTicks(std::min(0.0, pLo), pHiData, 4);
+  // The box reaches 5 % above the peak (not the next nice number): the surface fills it.
+  const Ticks pt = tightTicks(std::min(0.0, pLo), 1.05 * pHiData, 6);
 
   // World box: phi in [-1, 1], z in [-hz, hz] (true aspect of the unrolled film, limited),
   // height [0, 0.7] for the pressure axis range.

@@ -18,6 +18,6 @@ void main() {
   vec3 halfway = normalize(lightDirection + toEye);
   float specular = pow(max(dot(n, halfway), 0.0), 40.0);
   // Mostly ambient + diffuse so the colour still reads as the colour-bar value.
-  vec3 c = base * (0.55 + 0.45 * diffuse) + vec3(0.15 * specular);
+  vec3 c = base * (0.55 + 0.45 * diffuse) + vec3(0.08 * specular);
   fragColor = vec4(min(c, vec3(1.0)), 1.0);
 }
