@@ -133,7 +133,8 @@ void Ros2Integrator::advanceTo(double tOut) {
     if (jacobianAge_ < 0 || jacobianAge_ >= options_.jacobianReuse) {
       if (!computeJacobian(t_ + h)) {
         if (stats_.jacobianEvaluations > 0) {
-          // A W-method keeps its order with any matrix: carry on with the last Jacobian.
+          // A W-method keeps its order with any matrix: carry on with the last Jacobian
+          // (the columns refreshed before the failure included).
           jacobianAge_ = 0;
         } else {
           ++stats_.rejectedSteps;  // none yet: treated like a failed stage, a shorter step
