@@ -175,7 +175,8 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
     sMin -= half;
     sMax += half;
   }
-  const double fMin = std::max(0.0, d.frequency.front());
+  // A full spectrum (x + i y) keeps its negative, backward-whirl half (FIGURES.md).
+  const double fMin = d.frequency.front() < 0 ? d.frequency.front() : 0.0;
   const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
   const Ticks xt = tightTicks(sMin, sMax, 6), yt = tightTicks(fMin, fMax, 6);
 
@@ -225,7 +226,8 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
     scene.texts.push_back({axes.px(endX) - scene.px(3), axes.py(order * endX) - scene.px(2), name, style.tickPt,
                            1.0f, 1.0f, false, false, kWhite});
   }
-  drawAxes(scene, fonts, axes, xt, yt, "Rotor speed f [Hz]", "Frequency [Hz]", style);
+  drawAxes(scene, fonts, axes, xt, yt, "Rotor speed f [Hz]",
+           fMin < 0 ? "Frequency [Hz] (< 0: backward whirl)" : "Frequency [Hz]", style);
   drawTitle(scene, axes.area, title, style);
   const float bx = axes.area.x1 + scene.px(8);
   drawColorBar(scene, fonts, {bx, axes.area.y0, bx + scene.px(7), axes.area.y1}, bar, style);

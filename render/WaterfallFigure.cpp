@@ -18,7 +18,8 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
     sMin -= half;
     sMax += half;
   }
-  const double fMin = std::max(0.0, d.frequency.front());
+  // A full spectrum (x + i y) keeps its negative, backward-whirl half (FIGURES.md).
+  const double fMin = d.frequency.front() < 0 ? d.frequency.front() : 0.0;
   const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
   auto amp = [&](std::size_t s, std::size_t b) {
     const double a = d.amplitude[s * nF + b];
