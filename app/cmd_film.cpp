@@ -24,7 +24,7 @@ struct FilmOptions {
   double viscosity = 0.0107;  // SAE 5W30 near 80 °C (ASTM D341 from nu40 = 60, nu100 = 10.5 mm^2/s)
   double speedInner = 1500.0, speedOuter = 450.0;  // [Hz]; ring at ~0.3 of the shaft
   double eccentricity = 0.5, squeezeVelocity = 0.0;
-  std::string model = "two-phase", grid = "64x16";
+  std::string model = "two-phase", grid = "128x24";  // the inner films' default grid (README, grid study)
   double ambient = 0.101e6, temperature = 353.15;
   double grooveAngle = NAN, supplyPressure = NAN;
   int holes = 6;
