@@ -27,7 +27,7 @@ int runCompare(const CompareCommandOptions& o) {
   if (!parseCompareMetric(o.metric, c.metric))
     throw InputError("compare: --metric = " + o.metric + ": must be one of rmse, pixel, ssim");
   // Defaults: the golden-image tolerance of tests/render/GoldenImage.h for rmse and pixel.
-  const double defaults[] = {1.0, 2e-4, 0.99};
+  const double defaults[] = {0.5, 1e-5, 0.99};
   c.threshold = std::isnan(o.threshold) ? defaults[int(c.metric)] : o.threshold;
   char value[64];
   std::snprintf(value, sizeof value, "%g", c.threshold);
@@ -80,7 +80,7 @@ void registerCompareCommand(CLI::App& app, CommandAction& run) {
                 "differing by more than --pixel-tolerance [-]; ssim: mean structural similarity [-]")
       ->capture_default_str();
   c->add_option("--threshold", o->threshold,
-                "Alike when rmse/pixel <= X or ssim >= X (defaults: rmse 1.0 levels, pixel 0.0002, ssim 0.99)");
+                "Alike when rmse/pixel <= X or ssim >= X (defaults: rmse 0.5 levels, pixel 0.00001, ssim 0.99)");
   c->add_option("--pixel-tolerance", o->pixelTolerance, "Levels a channel may differ by before a pixel counts [0-255]")
       ->capture_default_str();
   c->add_option("--diff", o->diff, "Write a difference image (red where the images differ) to this PNG");

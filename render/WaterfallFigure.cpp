@@ -128,6 +128,14 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
   scene.texts.push_back({std::min(X(fMax, sMax) + tick + pad + widest, outer.x1 - pad),
                          Y(aFloor, sMax) + 0.6f * fonts.measure("0", style.tickPt).height, "Rotor speed f [Hz]",
                          style.labelPt, 1.0f, 0.0f});
+  // On fixed axes (video frames), the current speed (the newest slice) is marked on the speed axis.
+  if (d.speedMax > d.speedMin) {
+    const double now = d.speed.back();
+    const Point2 a{X(fMax, now), Y(aFloor, now)};
+    const float s = scene.px(3.0f);
+    scene.canvas.fillTriangle({a.x + tick * 0.3f, a.y}, {a.x + tick * 0.3f + 1.6f * s, a.y - s},
+                              {a.x + tick * 0.3f + 1.6f * s, a.y + s}, orderColor);
+  }
   // Amplitude axis: vertical at the front-left corner.
   scene.canvas.line({X(fMin, sMin), Y(at.axisMin, sMin)}, {X(fMin, sMin), Y(at.axisMax, sMin)}, lw, kBlack);
   widest = 0;

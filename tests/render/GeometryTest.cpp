@@ -91,3 +91,32 @@ TEST(Contours, CircleOfAParaboloid) {
 
 }  // namespace
 }  // namespace rotorsim
+
+namespace rotorsim {
+namespace {
+
+TEST(Canvas, DashesOfAStraightLine) {
+  // 100 px with 4 px dashes and 2 px gaps: 16 full periods (96 px) and a 17th dash of 4 px.
+  // Unfeathered, each dash is one segment = 2 triangles = 6 vertices.
+  Canvas c;
+  c.dashedPolyline({{0, 0}, {100, 0}}, 1, {0, 0, 0, 255}, 4, 2);
+  EXPECT_EQ(c.vertices.size(), 17u * 6u);
+  // A polyline with a corner: the dash pattern runs on across the corner (60 px + 40 px).
+  Canvas d;
+  d.dashedPolyline({{0, 0}, {60, 0}, {60, 40}}, 1, {0, 0, 0, 255}, 4, 2);
+  double inked = 0;  // total dash length from the triangles' extent along each leg
+  for (std::size_t k = 0; k < d.vertices.size(); k += 6) {
+    float x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (std::size_t v = k; v < k + 6 && v < d.vertices.size(); ++v) {
+      x0 = std::min(x0, d.vertices[v].x);
+      x1 = std::max(x1, d.vertices[v].x);
+      y0 = std::min(y0, d.vertices[v].y);
+      y1 = std::max(y1, d.vertices[v].y);
+    }
+    inked += std::max(x1 - x0, y1 - y0);  // butt ends: the extent along the leg is the dash
+  }
+  EXPECT_NEAR(inked, 68.0, 1e-3);  // same 100 px of path, same 68 px of dashes
+}
+
+}  // namespace
+}  // namespace rotorsim

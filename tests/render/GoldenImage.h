@@ -2,11 +2,13 @@
 // Golden-image comparison for the render tests (the ParaView/VTK and matplotlib practice).
 //
 // Tolerance (documented in the README): a rendering is alike its golden image when
-//   rmse <= 1.0 (8-bit levels, over R, G, B), and
-//   at most 0.02 % of the pixels (48 of a 600 x 400 image) differ by more than 64 levels.
-// llvmpipe is deterministic for a given Mesa/LLVM, so on the reference machine the
-// difference is 0; the margin absorbs other Mesa versions' antialiasing on edges, while a
-// changed label (a few glyphs: hundreds of strongly different pixels) or colour map fails.
+//   rmse <= 0.5 (8-bit levels, over R, G, B), and
+//   at most 0.001 % of the pixels (2 of a 600 x 400 image) differ by more than 64 levels.
+// llvmpipe is deterministic for a given Mesa/LLVM: on the reference platform (Debian 12,
+// Mesa 22.3.6) every golden test differs by exactly 0. The small margin absorbs rounding
+// in a resolve or blend of another build; a changed label (one character: rmse 6.9, 0.2 %
+// strong pixels), colour map (rmse 44) or a 3-px marker (rmse 0.95, 16 px) fails. Another
+// Mesa version may antialias edges differently: re-bless there rather than widen this.
 //
 // On a mismatch the test writes <name>.actual.png and <name>.diff.png (red where different)
 // into its working directory (the build tree, build/tests). Re-bless after an intended
@@ -21,8 +23,8 @@
 
 namespace rotorsim::testing {
 
-inline constexpr double kGoldenRmse = 1.0;
-inline constexpr double kGoldenStrongFraction = 2e-4;
+inline constexpr double kGoldenRmse = 0.5;
+inline constexpr double kGoldenStrongFraction = 1e-5;
 inline constexpr int kGoldenStrongLevels = 64;
 
 inline std::string goldenPath(const std::string& name) {
