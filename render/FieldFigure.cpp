@@ -25,6 +25,7 @@ struct Panel {
   std::vector<double> values;  // per cell, FilmResult order: i * cellsAxial + j
   ColorBarSpec bar;
   std::string header;          // the extreme value, printed above the panel
+  std::string note;            // a second remark (min h, supply cells), right of the header
   int markI = -1, markJ = -1;  // cell of the extreme
   double scale = 1;            // multiply raw values (e.g. Pa -> MPa)
 };
@@ -133,7 +134,18 @@ void drawPanel(Scene& scene, const FontSet& fonts, const FilmSpec& spec, const F
   }
 
   drawAxes(scene, fonts, axes, xTicks, yTicks, xLabel, "Axial position z [mm]", style);
-  scene.texts.push_back({axes.area.x0, axes.area.y0 - scene.px(style.padPt), panel.header, style.tickPt, 0.0f, 1.0f});
+  // Header left, note right-aligned; a narrow panel sets both smaller (down to 6 pt), and
+  // drops the note when even that does not fit.
+  const float room = axes.area.width();
+  float pt = style.tickPt;
+  const float gapW = scene.px(12);
+  float need = fonts.measure(panel.header, pt).width + (panel.note.empty() ? 0 : gapW + fonts.measure(panel.note, pt).width);
+  if (need > room) pt = std::max(6.0f, pt * room / need);
+  need = fonts.measure(panel.header, pt).width + (panel.note.empty() ? 0 : gapW + fonts.measure(panel.note, pt).width);
+  const float y = axes.area.y0 - scene.px(style.padPt);
+  scene.texts.push_back({axes.area.x0, y, panel.header, pt, 0.0f, 1.0f});
+  if (!panel.note.empty() && need <= room)
+    scene.texts.push_back({axes.area.x0 + room, y, panel.note, pt, 1.0f, 1.0f});
   drawColorBar(scene, fonts, barRect, panel.bar, style);
 }
 
@@ -223,10 +235,10 @@ void drawFieldPanels(Scene& scene, const FontSet& fonts, PixelRect outer, const 
   auto zAt = [&](int j) { return -zHalf + (j + 0.5) * spec.length * 1e3 / nZ; };
   auto phiAt = [&](int i) { return (i + 0.5) * 360.0 / nPhi; };
   p.header = fmt(options.gaugePressure ? "max p \u2212 p_amb = %.3f MPa" : "max p = %.3f MPa", *pHi) +
-             fmt(" at \u03c6 = %.0f°, z = %.1f mm", phiAt(p.markI), zAt(p.markJ)) +
-             (minGapPhi.empty() ? std::string() : fmt("      min h = %.2f µm (dashed line)", hMin * 1e6));
-  F.header = fmt("min F = %.3f at \u03c6 = %.0f°, z = %.1f mm", fMin, phiAt(F.markI), zAt(F.markJ)) +
-             (r.supplyCell.size() == n ? std::string("      supply cells outlined") : std::string());
+             fmt(" at \u03c6 = %.0f°, z = %.1f mm", phiAt(p.markI), zAt(p.markJ));
+  if (!minGapPhi.empty()) p.note = fmt("min h = %.2f µm (dashed line)", hMin * 1e6);
+  F.header = fmt("min F = %.3f at \u03c6 = %.0f°, z = %.1f mm", fMin, phiAt(F.markI), zAt(F.markJ));
+  if (r.supplyCell.size() == n) F.note = "supply cells outlined";
 
   // Layout: title, two panels stacked, a colour bar beside each.
   const Ticks xTicks = outer.width() >= scene.px(300) ? stepTicks(0, 360, 45) : stepTicks(0, 360, 90);
@@ -244,7 +256,7 @@ void drawFieldPanels(Scene& scene, const FontSet& fonts, PixelRect outer, const 
   lower.y0 = std::round(upper.y1 + gap + headerH);
   lower.y1 = std::round(lower.y0 + panelH);
 
-  const float barLeft = upper.x1 + scene.px(8), barWidth = scene.px(7);
+  const float barLeft = upper.x1 + scene.px(kColorBarGapPt), barWidth = scene.px(kColorBarWidthPt);
   Axes a{upper, 0, 360, -zHalf, zHalf};
   drawPanel(scene, fonts, spec, r, p, a, xTicks, yTicks, "", {barLeft, upper.y0, barLeft + barWidth, upper.y1},
             options, style, minGapPhi);

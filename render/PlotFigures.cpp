@@ -229,8 +229,8 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
   drawAxes(scene, fonts, axes, xt, yt, "Rotor speed f [Hz]",
            fMin < 0 ? "Frequency [Hz] (< 0: backward whirl)" : "Frequency [Hz]", style);
   drawTitle(scene, axes.area, title, style);
-  const float bx = axes.area.x1 + scene.px(8);
-  drawColorBar(scene, fonts, {bx, axes.area.y0, bx + scene.px(7), axes.area.y1}, bar, style);
+  const float bx = std::round(axes.area.x1 + scene.px(kColorBarGapPt));
+  drawColorBar(scene, fonts, {bx, axes.area.y0, std::round(bx + scene.px(kColorBarWidthPt)), axes.area.y1}, bar, style);
 }
 
 Figure renderSpectrogramFigure(Renderer& renderer, const SpectrumMap& d, const FigureSize& size) {

@@ -155,7 +155,7 @@ Ticks colorBarTicks(const ColorBarSpec& s) { return tightTicks(s.valueMin, s.val
 
 float colorBarWidth(const FontSet& fonts, const ColorBarSpec& spec, const PlotStyle& style) {
   const float pad = fonts.pixels(style.padPt);
-  return fonts.pixels(8) + fonts.pixels(7) + fonts.pixels(style.tickLengthPt) + pad +
+  return fonts.pixels(kColorBarGapPt) + fonts.pixels(kColorBarWidthPt) + fonts.pixels(style.tickLengthPt) + pad +
          maxLabelWidth(fonts, colorBarTicks(spec), style.tickPt) + pad + fonts.measure("Ag", style.labelPt).height;
 }
 
@@ -185,7 +185,11 @@ void drawColorBar(Scene& scene, const FontSet& fonts, PixelRect bar, const Color
     scene.texts.push_back({bar.x1 + tick + pad, y, t.labels[k], style.tickPt, 0.0f, 0.5f});
     widest = std::max(widest, fonts.measure(t.labels[k], style.tickPt).width);
   }
-  TextItem label{bar.x1 + tick + pad + widest + pad, (bar.y0 + bar.y1) / 2, spec.label, style.labelPt, 0.5f, 0.0f};
+  // A long label on a short bar is set smaller to fit along it, down to 7 pt.
+  float labelPt = style.labelPt;
+  const float along = fonts.measure(spec.label, labelPt).width;
+  if (along > bar.height()) labelPt = std::max(7.0f, labelPt * bar.height() / along);
+  TextItem label{bar.x1 + tick + pad + widest + pad, (bar.y0 + bar.y1) / 2, spec.label, labelPt, 0.5f, 0.0f};
   label.vertical = true;
   scene.texts.push_back(label);
   // Data extremes: small marks on the left edge of the bar and the numbers above/below.

@@ -69,6 +69,10 @@ struct ColorBarSpec {
   std::string label;     // with the unit, e.g. "Pressure p [MPa]"
   int decimals = -1;     // of the min/max numbers; -1 = from the ticks
 };
+// Gap between a plot's right edge and its colour bar [pt]: wide enough that the last x tick
+// label (centred on the edge) clears the bar's min/max numbers.
+inline constexpr float kColorBarGapPt = 14;
+inline constexpr float kColorBarWidthPt = 7;
 // Width the bar needs beside a plot: gap, bar, ticks, tick labels, the label.
 float colorBarWidth(const FontSet& fonts, const ColorBarSpec& spec, const PlotStyle& style);
 void drawColorBar(Scene& scene, const FontSet& fonts, PixelRect bar, const ColorBarSpec& spec, const PlotStyle& style);

@@ -224,8 +224,8 @@ void drawPressureSurface(Scene& scene, const FontSet& fonts, PixelRect outer, co
     t.bold = true;
     scene.texts.push_back(t);
   }
-  const float bx = outer.x1 - barW + scene.px(8) - scene.px(6);
-  drawColorBar(scene, fonts, {std::round(bx), vp.y0 + scene.px(10), std::round(bx + scene.px(7)), vp.y1 - scene.px(10)},
+  const float bx = outer.x1 - barW + scene.px(kColorBarGapPt) - scene.px(6);
+  drawColorBar(scene, fonts, {std::round(bx), vp.y0 + scene.px(10), std::round(bx + scene.px(kColorBarWidthPt)), vp.y1 - scene.px(10)},
                bar, style);
 }
 

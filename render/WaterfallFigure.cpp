@@ -33,7 +33,7 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
     }
   if (d.amplitudeMax > 0) aHi = d.logAmplitude ? std::log10(d.amplitudeMax) : d.amplitudeMax;
   if (!(aHi > aLo)) aHi = aLo + 1;
-  const Ticks ft = tightTicks(fMin, fMax, 6), st = tightTicks(sMin, sMax, 5), at = tightTicks(aLo, aLo + 1.05 * (aHi - aLo), 4);
+  const Ticks st = tightTicks(sMin, sMax, 5), at = tightTicks(aLo, aLo + 1.05 * (aHi - aLo), 4);
 
   // Front plane (the lowest speed): frequency along x, amplitude up; the depth axis (speed)
   // goes up and to the right at 35° with a length of 0.75 x the front height.
@@ -43,8 +43,13 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
   const float x0 = outer.x0 + m.left, x1 = outer.x1 - m.right - depthLabelW;
   const float yBottom = outer.y1 - m.bottom, yTop = outer.y0 + m.top;
   const float totalH = yBottom - yTop;
-  const float depthDy = 0.5f * totalH, depthDx = depthDy / std::tan(float(35 * M_PI / 180));
+  // At most 40 % of the width goes to the depth offset, so a tall, narrow figure keeps a
+  // usable front plane (the depth axis is then steeper than 35°).
+  const float depthDy = 0.5f * totalH;
+  const float depthDx = std::min(depthDy / std::tan(float(35 * M_PI / 180)), 0.4f * (x1 - x0));
   const float frontW = std::max(10.0f, x1 - x0 - depthDx), frontH = totalH - depthDy;
+  // About one frequency label per 45 pt of front width.
+  const Ticks ft = tightTicks(fMin, fMax, std::clamp(int(frontW / scene.px(45)), 3, 6));
   auto X = [&](double f, double speed) {
     return float(x0 + (f - fMin) / (fMax - fMin) * frontW + (speed - sMin) / (sMax - sMin) * depthDx);
   };
