@@ -399,6 +399,10 @@ struct ReynoldsSolver::Impl {
       solveShortBearing(spec, grid, k, result);
       return result;
     }
+    // For very short steps the storage term h (F - F_old)/dt dwarfs the flows and its round-
+    // off sets the attainable residual: measure the residual against that floor too (it
+    // asks F to meet F_old to ~1e-15; it only matters for dt below ~1e-9 dx/U_m).
+    flowScale = std::max(flowScale, 1e-9 * grid.cellArea * spec.clearance * invDt);
     const double tol = stationary ? spec.newtonTolerance : spec.stepTolerance;
     bool ok = newton(invDt, tol, spec.newtonMaxIterations);
     if (!ok && stationary) ok = pseudoTransient(k, tol);
