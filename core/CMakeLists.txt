@@ -14,3 +14,10 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 target_include_directories(rotorsim_core PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(rotorsim_core PUBLIC ${HDF5_C_DEFINITIONS} ${HDF5_DEFINITIONS})
 target_link_libraries(rotorsim_core PUBLIC ${HDF5_C_LIBRARIES} PkgConfig::FFTW3)
+
+# The CVODE integrator (core/dynamics/CvodeIntegrator), measured against the project's own
+# ROS2 scheme (README, "Time integration"); SUNDIALS 6.4 from Debian.
+find_package(SUNDIALS REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense)
+target_link_libraries(rotorsim_core PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
+                      SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+target_compile_definitions(rotorsim_core PUBLIC ROTORSIM_WITH_SUNDIALS)

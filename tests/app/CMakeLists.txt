@@ -52,3 +52,18 @@ rotorsim_cli_test(validate.config_file 0 "max_eccentricity_per_cycle"
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/validate_bad.toml "[oil]\nviscosity_mPa_s = -7.5\n")
 rotorsim_cli_test(validate.config_bad_value 2 "validate_bad.toml:2: oil.viscosity_mPa_s = -7.5: must be in"
   validate journal --config ${CMAKE_CURRENT_BINARY_DIR}/validate_bad.toml)
+
+# rotorsim render / compare: figures and image comparison.
+set(G ${PROJECT_SOURCE_DIR}/tests/golden)
+rotorsim_cli_test(render.field 0 "wrote .*cli_field.png" render --figure field --size 300x200 --dpi 72 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_field.png)
+rotorsim_cli_test(render.unknown_figure 2 "--figure = pie: must be one of" render --figure pie --out x.png)
+rotorsim_cli_test(render.odd_video 2 "video frame sides must be even" render --figure dashboard --size 1919x1080 --out x.png)
+rotorsim_cli_test(render.missing_input 2 "no such run file" render --figure field --input /nonexistent/run.h5 --out x.png)
+rotorsim_cli_test(compare.same 0 "rmse 0 .*alike" compare ${G}/field.png ${G}/field.png)
+rotorsim_cli_test(compare.different 1 "different" compare ${G}/field.png ${G}/field-gauge.png)
+rotorsim_cli_test(compare.sizes 1 "sizes differ" compare ${G}/field.png ${G}/dashboard.png)
+rotorsim_cli_test(compare.json 1 "\"alike\": false" compare ${G}/field.png ${G}/field-gauge.png --json)
+rotorsim_cli_test(compare.missing 2 "cannot open" compare ${G}/field.png /nonexistent.png)
+rotorsim_cli_test(compare.not_png 2 "not a PNG file" compare ${G}/field.png ${PROJECT_SOURCE_DIR}/CMakeLists.txt)
+rotorsim_cli_test(compare.bad_metric 2 "--metric = psnr" compare ${G}/field.png ${G}/field.png --metric psnr)
+rotorsim_cli_test(film.png 0 "wrote .*cli_film.png" film --grid 32x8 --png ${CMAKE_CURRENT_BINARY_DIR}/cli_film.png)
