@@ -80,7 +80,7 @@ void BM_ColdStationary(benchmark::State& state, CavitationModel model) {
   state.counters["newton_per_solve"] = static_cast<double>(iterations) / solves;
 }
 
-#define FILM_GRIDS ->Args({32, 8})->Args({64, 16})->Args({128, 32})->Unit(benchmark::kMicrosecond)
+#define FILM_GRIDS ->Args({32, 8})->Args({64, 16})->Args({128, 24})->Args({128, 32})->Unit(benchmark::kMicrosecond)
 BENCHMARK_CAPTURE(BM_WarmStep, two_phase, CavitationModel::TwoPhase) FILM_GRIDS;
 BENCHMARK_CAPTURE(BM_WarmStep, elrod, CavitationModel::Elrod) FILM_GRIDS;
 BENCHMARK_CAPTURE(BM_WarmStep, half_sommerfeld, CavitationModel::HalfSommerfeld) FILM_GRIDS;
