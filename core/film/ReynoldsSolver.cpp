@@ -51,6 +51,8 @@ struct ReynoldsSolver::Impl {
   std::vector<int> rowOf;  // band-matrix row of each solver cell (folded numbering)
 
   double uMean = 0.0;        // U_m [m/s]
+  double uMeanRelativeHalf = 0.0;  // (u_outer - u_inner) / 2 [m/s], for the shear
+  double eccentricity = 0.0;       // |e| [m]
   double pTransition = 0.0;  // two-phase p_tr at the film temperature [Pa]
   double elrodScale = 1.0;   // P of theta = 1 + u/P [Pa]
   double flowScale = 1.0;    // residual scale [m^3/s]
@@ -386,9 +388,6 @@ struct ReynoldsSolver::Impl {
         result.supplyCell[k] = supply.kind[c] != SupplyKind::None;
       }
   }
-
-  double uMeanRelativeHalf = 0.0;  // (u_outer - u_inner) / 2
-  double eccentricity = 0.0;
 
   const FilmResult& solve(const FilmKinematics& k, double invDt, bool stationary) {
     setKinematics(k);
