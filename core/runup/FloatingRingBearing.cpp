@@ -1,0 +1,71 @@
+#include "core/runup/FloatingRingBearing.h"
+
+#include <stdexcept>
+
+namespace rotorsim {
+
+FloatingRingBearing::FloatingRingBearing(const FilmSpec& innerFilm, const FilmSpec& outerFilm,
+                                         double ringMass, double ringPolarInertia, Vec2 gravity)
+    : inner_(innerFilm), outer_(outerFilm), ringMass_(ringMass), ringInertia_(ringPolarInertia), gravity_(gravity) {
+  if (!(ringMass > 0.0) || !(ringPolarInertia > 0.0))
+    throw std::invalid_argument("floating ring: mass and polar inertia must be > 0");
+}
+
+// Inner film: the journal is the inner body, the ring bore the outer one; the connecting
+// holes turn with the ring (FilmSpec of the inner film has them on the outer body).
+FilmKinematics FloatingRingBearing::innerKinematics(const BodyMotion& journal, const BodyMotion& ring) {
+  FilmKinematics k;
+  k.innerPosition = journal.position;
+  k.innerVelocity = journal.velocity;
+  k.innerSpin = journal.spin;
+  k.innerAngle = journal.angle;
+  k.outerPosition = ring.position;
+  k.outerVelocity = ring.velocity;
+  k.outerSpin = ring.spin;
+  k.outerAngle = ring.angle;
+  return k;
+}
+
+// Outer film: the ring's outer surface inside the still housing.
+FilmKinematics FloatingRingBearing::outerKinematics(const BodyMotion& ring) {
+  FilmKinematics k;
+  k.innerPosition = ring.position;
+  k.innerVelocity = ring.velocity;
+  k.innerSpin = ring.spin;
+  k.innerAngle = ring.angle;
+  return k;
+}
+
+const FloatingRingLoads& FloatingRingBearing::solveStationary(const BodyMotion& journal, const BodyMotion& ring) {
+  inner_.solveStationary(innerKinematics(journal, ring));
+  outer_.solveStationary(outerKinematics(ring));
+  return collect();
+}
+
+const FloatingRingLoads& FloatingRingBearing::step(const BodyMotion& journal, const BodyMotion& ring, double dt) {
+  inner_.step(innerKinematics(journal, ring), dt);
+  outer_.step(outerKinematics(ring), dt);
+  return collect();
+}
+
+void FloatingRingBearing::acceptStep() {
+  inner_.acceptStep();
+  outer_.acceptStep();
+}
+
+const FloatingRingLoads& FloatingRingBearing::collect() {
+  const FilmResult& a = inner_.result();
+  const FilmResult& b = outer_.result();
+  loads_.forceOnJournal = a.forceOnInner;
+  loads_.forceOnRing = {a.forceOnOuter.x + b.forceOnInner.x + ringMass_ * gravity_.x,
+                        a.forceOnOuter.y + b.forceOnInner.y + ringMass_ * gravity_.y};
+  // The inner film's torque on its outer surface drives the ring, the outer film's on its
+  // inner surface brakes it (MODEL.md §2).
+  loads_.torqueOnRing = a.torqueOnOuter + b.torqueOnInner;
+  loads_.ringAcceleration = {loads_.forceOnRing.x / ringMass_, loads_.forceOnRing.y / ringMass_};
+  loads_.ringSpinAcceleration = loads_.torqueOnRing / ringInertia_;
+  loads_.converged = a.converged && b.converged;
+  return loads_;
+}
+
+}  // namespace rotorsim

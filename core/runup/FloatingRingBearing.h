@@ -1,0 +1,56 @@
+#pragma once
+// One full-floating ring bearing in the run-up (MODEL.md §2, paper Fig. 2): the journal
+// turns in the ring bore (inner film), the ring floats and turns in the housing (outer film).
+// Given the journal's and the ring's states it solves both films over a step from their last
+// accepted state and returns what the equations of motion need:
+//   m_R r''_R = F_inner->ring + F_outer->ring + m_R g
+//   J_R w'_R  = M_inner->ring + M_outer->ring    (the inner film drives, the outer brakes)
+// and the inner film's force on the journal. The housing is still, its centre the origin.
+#include "core/film/ReynoldsSolver.h"
+
+namespace rotorsim {
+
+struct BodyMotion {  // centre position, velocity, rotation angle and spin of one body
+  Vec2 position, velocity;
+  double angle = 0.0;  // [rad]
+  double spin = 0.0;   // [rad/s]
+};
+
+struct FloatingRingLoads {
+  Vec2 forceOnJournal;           // from the inner film [N]
+  Vec2 forceOnRing;              // both films plus the ring's weight [N]
+  double torqueOnRing = 0.0;     // both films, about the ring's axis [N m]
+  Vec2 ringAcceleration;         // forceOnRing / m_R [m/s^2]
+  double ringSpinAcceleration = 0.0;  // torqueOnRing / J_R [rad/s^2]
+  bool converged = false;        // both films' Newton iterations
+};
+
+class FloatingRingBearing {
+ public:
+  FloatingRingBearing(const FilmSpec& innerFilm, const FilmSpec& outerFilm, double ringMass,
+                      double ringPolarInertia, Vec2 gravity);
+
+  // Both films stationary (the run-up's initial state); their history is set from it.
+  const FloatingRingLoads& solveStationary(const BodyMotion& journal, const BodyMotion& ring);
+  // Both films over dt > 0 from their last accepted state; the history is not changed.
+  const FloatingRingLoads& step(const BodyMotion& journal, const BodyMotion& ring, double dt);
+  // The last step becomes the films' history (call once per accepted integrator step).
+  void acceptStep();
+
+  const FilmResult& innerFilm() const { return inner_.result(); }
+  const FilmResult& outerFilm() const { return outer_.result(); }
+  double ringMass() const { return ringMass_; }
+  double ringPolarInertia() const { return ringInertia_; }
+
+ private:
+  const FloatingRingLoads& collect();
+  static FilmKinematics innerKinematics(const BodyMotion& journal, const BodyMotion& ring);
+  static FilmKinematics outerKinematics(const BodyMotion& ring);
+
+  ReynoldsSolver inner_, outer_;
+  double ringMass_, ringInertia_;
+  Vec2 gravity_;
+  FloatingRingLoads loads_;
+};
+
+}  // namespace rotorsim
