@@ -28,13 +28,13 @@ std::vector<double> ringSpeedOf(const RunData& run, int ring) {
 
 }  // namespace
 
-RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<SensorSpec>& sensors,
-                           const std::vector<BearingSpec>& bearings, const RunUpAnalysisParams& p) {
+RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<AnalysisSensor>& sensors,
+                           const std::vector<AnalysisBearing>& bearings, const RunUpAnalysisParams& p) {
   RunUpAnalysis out;
   out.params = p;
   const auto& ts = run.series;
   const double fs = run.layout.sampleRate;
-  for (const SensorSpec& spec : sensors) {
+  for (const AnalysisSensor& spec : sensors) {
     SensorAnalysis s;
     s.name = spec.name;
     const auto x = dofColumn(run, spec.xDof);
@@ -47,7 +47,7 @@ RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<SensorSpec>& se
     s.whip = detectOilWhip(w, p.whip, ringPerSlice);
     out.sensors.push_back(std::move(s));
   }
-  for (const BearingSpec& spec : bearings) {
+  for (const AnalysisBearing& spec : bearings) {
     BearingAnalysis b;
     b.name = spec.name;
     const std::vector<double> ci{spec.innerClearance}, ca{spec.outerClearance};

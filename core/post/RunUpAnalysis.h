@@ -21,13 +21,15 @@
 
 namespace rotorsim {
 
-struct SensorSpec {
+// A sensor plane and a bearing as the analysis sees them: by the names of their run-file
+// channels (distinct from the rotor model's SensorSpec / BearingSpec, core/rotor).
+struct AnalysisSensor {
   std::string name;          // e.g. "S2"
   std::string xDof, yDof;    // dof names in the run file [m]
   int ring = -1;             // ring for (Omega + omega_R)/2; -1: mean of all rings
 };
 
-struct BearingSpec {
+struct AnalysisBearing {
   std::string name;                          // e.g. "B1"
   std::string shaftX, shaftY, ringX, ringY;  // dof names [m]
   int ring = 0;                              // index into the run's rings
@@ -71,8 +73,8 @@ struct RunUpAnalysis {
 };
 
 // Unknown dof names are InputErrors listing the run's dofs.
-RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<SensorSpec>& sensors,
-                           const std::vector<BearingSpec>& bearings,
+RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<AnalysisSensor>& sensors,
+                           const std::vector<AnalysisBearing>& bearings,
                            const RunUpAnalysisParams& params = {});
 
 // Summary: window and thresholds used, per sensor whip_ranges_Hz [[from, to], ...],
