@@ -88,6 +88,11 @@ FilmExample fieldFromRun(const RunInput& in, const RenderOptions& o) {
                      ": the field from a run file needs the film's axial length, in (0, 1e4) [mm]");
   std::size_t index = times.size() - 1;  // newest, unless --time picks the nearest
   if (!std::isnan(o.time)) {
+    // A time outside the recorded snapshots is an error, not silently the nearest end.
+    const double slack = times.size() > 1 ? 0.5 * (times.back() - times.front()) / (times.size() - 1) : 0.0;
+    if (!(o.time >= times.front() - slack && o.time <= times.back() + slack))
+      throw InputError("render: --time = " + number(o.time) + ": outside the run's field snapshots, must be in [" +
+                       number(times.front()) + ", " + number(times.back()) + "] [s]");
     index = 0;
     for (std::size_t k = 1; k < times.size(); ++k)
       if (std::abs(times[k] - o.time) < std::abs(times[index] - o.time)) index = k;
