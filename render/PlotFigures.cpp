@@ -163,11 +163,7 @@ void checkSpectrum(const SpectrumMap& d) {
                                 " bins expected (>= 1 slice, >= 2 bins)");
 }
 
-void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const SpectrumMap& d,
-                     const std::string& title) {
-  checkSpectrum(d);
-  const PlotStyle style;
-  const std::size_t nS = d.speed.size(), nF = d.frequency.size();
+SpectrumRange spectrumRange(const SpectrumMap& d) {
   double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
   double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
   if (!(sMax - sMin > 1e-9 * std::max(1.0, std::abs(sMax)))) {  // constant speed: open the axis
@@ -175,9 +171,19 @@ void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const 
     sMin -= half;
     sMax += half;
   }
-  // A full spectrum (x + i y) keeps its negative, backward-whirl half (FIGURES.md).
   const double fMin = d.frequency.front() < 0 ? d.frequency.front() : 0.0;
   const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
+  return {sMin, sMax, fMin, fMax};
+}
+
+void drawSpectrogram(Scene& scene, const FontSet& fonts, PixelRect outer, const SpectrumMap& d,
+                     const std::string& title) {
+  checkSpectrum(d);
+  const PlotStyle style;
+  const std::size_t nS = d.speed.size(), nF = d.frequency.size();
+  const SpectrumRange range = spectrumRange(d);
+  const double sMin = range.speedMin, sMax = range.speedMax;
+  const double fMin = range.frequencyMin, fMax = range.frequencyMax;
   const Ticks xt = tightTicks(sMin, sMax, 6), yt = tightTicks(fMin, fMax, 6);
 
   std::vector<float> values(nS * nF);

@@ -28,4 +28,12 @@ Figure renderSpectrogramFigure(Renderer& renderer, const SpectrumMap& data, cons
 // Rejects spectra whose arrays do not match (std::invalid_argument naming the sizes).
 void checkSpectrum(const SpectrumMap& data);
 
+// The axis ranges a spectrum map is drawn over (spectrogram and waterfall alike): the speed
+// range (opened around a constant speed) and the frequency range, which keeps the negative,
+// backward-whirl half of a full spectrum (FIGURES.md).
+struct SpectrumRange {
+  double speedMin, speedMax, frequencyMin, frequencyMax;
+};
+SpectrumRange spectrumRange(const SpectrumMap& data);
+
 }  // namespace rotorsim

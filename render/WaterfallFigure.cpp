@@ -11,16 +11,9 @@ void drawWaterfall(Scene& scene, const FontSet& fonts, PixelRect outer, const Sp
   checkSpectrum(d);
   const PlotStyle style;
   const std::size_t nS = d.speed.size(), nF = d.frequency.size();
-  double sMin = d.speedMax > d.speedMin ? d.speedMin : d.speed.front();
-  double sMax = d.speedMax > d.speedMin ? d.speedMax : d.speed.back();
-  if (!(sMax - sMin > 1e-9 * std::max(1.0, std::abs(sMax)))) {  // constant speed: open the axis
-    const double half = std::max(1.0, 0.05 * std::abs(sMin));
-    sMin -= half;
-    sMax += half;
-  }
-  // A full spectrum (x + i y) keeps its negative, backward-whirl half (FIGURES.md).
-  const double fMin = d.frequency.front() < 0 ? d.frequency.front() : 0.0;
-  const double fMax = d.frequencyMax > 0 ? d.frequencyMax : d.frequency.back();
+  const SpectrumRange range = spectrumRange(d);
+  const double sMin = range.speedMin, sMax = range.speedMax;
+  const double fMin = range.frequencyMin, fMax = range.frequencyMax;
   auto amp = [&](std::size_t s, std::size_t b) {
     const double a = d.amplitude[s * nF + b];
     return d.logAmplitude ? std::log10(std::max(a, 1e-12)) : a;
