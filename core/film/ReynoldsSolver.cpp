@@ -56,7 +56,8 @@ struct ReynoldsSolver::Impl {
   double pTransition = 0.0;  // two-phase p_tr at the film temperature [Pa]
   double elrodScale = 1.0;   // P of theta = 1 + u/P [Pa]
   double flowScale = 1.0;    // residual scale [m^3/s]
-  double conductanceRef = 1.0;
+  double conductanceRef = 1.0;      // c^3/(12 eta) dz/dx, the Dirichlet rows' scale
+  double supplyPressureSpan = 0.0;  // largest |p_supply - p_amb| of the spec [Pa]
   double squeezeMagnitude = 0.0;
 
   explicit Impl(const FilmSpec& s) : spec(s) {
@@ -80,6 +81,13 @@ struct ReynoldsSolver::Impl {
     result.gap.assign(full, spec.clearance);
     result.supplyCell.assign(full, 0);
     pTransition = transitionPressure(spec.twoPhase, spec.temperature);
+    conductanceRef = spec.clearance * spec.clearance * spec.clearance / (12.0 * spec.viscosity) * grid.dz / grid.dx;
+    for (const CircumferentialGroove& g : spec.supply.circumferentialGrooves)
+      supplyPressureSpan = std::max(supplyPressureSpan, std::abs(g.pressure - spec.ambientPressure));
+    for (const AxialGroove& g : spec.supply.axialGrooves)
+      supplyPressureSpan = std::max(supplyPressureSpan, std::abs(g.pressure - spec.ambientPressure));
+    for (const SupplyHoles& h : spec.supply.holes)
+      supplyPressureSpan = std::max(supplyPressureSpan, std::abs(h.pressure - spec.ambientPressure));
     resetToFlooded();
   }
 
@@ -120,13 +128,8 @@ struct ReynoldsSolver::Impl {
     }
     uMean = 0.5 * spec.radius * (k.innerSpin + k.outerSpin);
     squeezeMagnitude = std::hypot(vx, vy);
-    conductanceRef = c * c * c / (12.0 * spec.viscosity) * grid.dz / grid.dx;
-    double supplyDp = 0.0;
-    for (size_t cidx = 0; cidx < supply.pressure.size(); ++cidx)
-      if (supply.kind[cidx] != SupplyKind::None)
-        supplyDp = std::max(supplyDp, std::abs(supply.pressure[cidx] - spec.ambientPressure));
     flowScale = std::max({std::abs(uMean) * c * grid.dz, squeezeMagnitude * grid.cellArea,
-                          conductanceRef * std::max(supplyDp, 1.0)});
+                          conductanceRef * std::max(supplyPressureSpan, 1.0)});
     elrodScale = std::max(12.0 * spec.viscosity * std::abs(uMean) * grid.dx / (c * c), 1.0e3);
     markHoles(spec, grid, k, supply);
     for (int cidx = 0; cidx < grid.solverCells(); ++cidx)
@@ -321,11 +324,15 @@ struct ReynoldsSolver::Impl {
   }
 
   // --- results ------------------------------------------------------------------------
-  void collectResults(double invDt) {
+  // Newton leaves p, F and netOutflow at its last iterate; only a failed pseudo-transient
+  // fallback (last assembled with a finite step) needs them assembled again.
+  void collectResults(double invDt, bool reassemble) {
     const FilmGrid& g = grid;
     const int N = g.columns, m = g.solvedAxial;
-    mapCells();
-    assemble(invDt, false);  // netOutflow at the final state
+    if (reassemble) {
+      mapCells();
+      assemble(invDt, false);
+    }
     const double pa = spec.ambientPressure;
     const bool halfSommerfeld = spec.model == CavitationModel::HalfSommerfeld;
     const double mirror = g.symmetric ? 2.0 : 1.0;
@@ -404,8 +411,12 @@ struct ReynoldsSolver::Impl {
     flowScale = std::max(flowScale, 1e-9 * grid.cellArea * spec.clearance * invDt);
     const double tol = stationary ? spec.newtonTolerance : spec.stepTolerance;
     bool ok = newton(invDt, tol, spec.newtonMaxIterations);
-    if (!ok && stationary) ok = pseudoTransient(k, tol);
-    collectResults(invDt);
+    bool fellBack = false;
+    if (!ok && stationary) {
+      ok = pseudoTransient(k, tol);
+      fellBack = !ok;
+    }
+    collectResults(invDt, fellBack);
     result.converged = ok;
     return result;
   }
