@@ -45,6 +45,11 @@ void Ros2Integrator::initialize(double t0, std::span<const double> y0) {
   stats_ = {};
 }
 
+void Ros2Integrator::restore(double t, std::span<const double> y, std::span<const double> controller) {
+  initialize(t, y);
+  if (!controller.empty()) h_ = controller[0];
+}
+
 bool Ros2Integrator::evaluate(double t, const Eigen::VectorXd& y, Eigen::VectorXd& f) {
   ++stats_.rhsEvaluations;
   const bool ok = system_.rhs(t, {y.data(), static_cast<size_t>(n_)}, {f.data(), static_cast<size_t>(n_)});

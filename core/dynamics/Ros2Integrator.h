@@ -25,6 +25,9 @@ class Ros2Integrator final : public TimeIntegrator {
   void initialize(double t0, std::span<const double> y0) override;
   void advanceTo(double tOut) override;
   double time() const override { return t_; }
+  std::vector<double> controllerState() const override { return {h_}; }
+  void restore(double t, std::span<const double> y, std::span<const double> controller) override;
+  void refreshJacobian() override { jacobianAge_ = -1; }
   std::span<const double> state() const override { return {y_.data(), static_cast<size_t>(y_.size())}; }
   const IntegratorStatistics& statistics() const override { return stats_; }
 

@@ -8,6 +8,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/dynamics/IntegratorOptions.h"
 #include "core/dynamics/OdeSystem.h"
@@ -42,6 +43,18 @@ class TimeIntegrator {
   virtual double time() const = 0;
   virtual std::span<const double> state() const = 0;
   virtual const IntegratorStatistics& statistics() const = 0;
+
+  // Checkpoints (run-up resume). The controller's memory a continuation depends on (ROS2:
+  // the proposed next step); restore() = initialize() plus that memory.
+  virtual std::vector<double> controllerState() const { return {}; }
+  virtual void restore(double t, std::span<const double> y, std::span<const double> controller) {
+    (void)controller;
+    initialize(t, y);
+  }
+  // A fresh Jacobian before the next step. Called at every checkpoint instant, so that a
+  // resumed run and an uninterrupted one take the same steps (ROS2 resumes bit for bit;
+  // CVODE's multistep history is not restored, it restarts at order 1).
+  virtual void refreshJacobian() {}
 };
 
 // Throws std::invalid_argument for a method this build does not have.

@@ -80,8 +80,7 @@ struct ReynoldsSolver::Impl {
     result.fraction.assign(full, 1.0);
     result.gap.assign(full, spec.clearance);
     result.supplyCell.assign(full, 0);
-    pTransition = transitionPressure(spec.twoPhase, spec.temperature);
-    conductanceRef = spec.clearance * spec.clearance * spec.clearance / (12.0 * spec.viscosity) * grid.dz / grid.dx;
+    setConditionConstants();
     for (const CircumferentialGroove& g : spec.supply.circumferentialGrooves)
       supplyPressureSpan = std::max(supplyPressureSpan, std::abs(g.pressure - spec.ambientPressure));
     for (const AxialGroove& g : spec.supply.axialGrooves)
@@ -89,6 +88,12 @@ struct ReynoldsSolver::Impl {
     for (const SupplyHoles& h : spec.supply.holes)
       supplyPressureSpan = std::max(supplyPressureSpan, std::abs(h.pressure - spec.ambientPressure));
     resetToFlooded();
+  }
+
+  // Constants that follow the oil and the clearance.
+  void setConditionConstants() {
+    pTransition = transitionPressure(spec.twoPhase, spec.temperature);
+    conductanceRef = spec.clearance * spec.clearance * spec.clearance / (12.0 * spec.viscosity) * grid.dz / grid.dx;
   }
 
   void validate() const {
@@ -462,6 +467,30 @@ const FilmResult& ReynoldsSolver::step(const FilmKinematics& k, double dt) {
 
 void ReynoldsSolver::acceptStep() { std::copy(impl_->F.begin(), impl_->F.end(), impl_->Fold.begin()); }
 void ReynoldsSolver::resetToFlooded() { impl_->resetToFlooded(); }
+
+void ReynoldsSolver::setOperatingConditions(double viscosity, double temperature, double clearance) {
+  if (!(viscosity > 0.0) || !(temperature > 0.0) || !(clearance > 0.0) || !std::isfinite(viscosity + clearance))
+    throw std::invalid_argument("film operating conditions: viscosity, temperature and clearance must be > 0");
+  Impl& m = *impl_;
+  m.spec.viscosity = viscosity;
+  m.spec.temperature = temperature;
+  m.spec.clearance = clearance;
+  m.setConditionConstants();
+}
+
+int ReynoldsSolver::stateSize() const { return 2 * impl_->grid.solverCells(); }
+
+void ReynoldsSolver::saveState(double* out) const {
+  const Impl& m = *impl_;
+  std::copy(m.Fold.begin(), m.Fold.end(), out);
+  std::copy(m.u.begin(), m.u.end(), out + m.Fold.size());
+}
+
+void ReynoldsSolver::restoreState(const double* in) {
+  Impl& m = *impl_;
+  std::copy(in, in + m.Fold.size(), m.Fold.begin());
+  std::copy(in + m.Fold.size(), in + 2 * m.Fold.size(), m.u.begin());
+}
 const FilmResult& ReynoldsSolver::result() const { return impl_->result; }
 const FilmSpec& ReynoldsSolver::spec() const { return impl_->spec; }
 

@@ -29,6 +29,17 @@ class ReynoldsSolver {
   // The previous state (lubricant fraction per solver cell) the next step starts from.
   // Set after a stationary solve; saved/restored by the run-up's resume.
   void resetToFlooded();
+
+  // Oil and gap at the current operating point (run-up: viscosity and clearance follow the
+  // temperature table, MODEL.md §4). Takes effect from the next solve; the history stays.
+  void setOperatingConditions(double viscosity, double temperature, double clearance);
+
+  // Everything a later step depends on (the previous lubricant fraction and Newton's warm
+  // start), for a checkpoint: a solver restored from it continues bit for bit.
+  int stateSize() const;
+  void saveState(double* out) const;
+  void restoreState(const double* in);
+
   const FilmResult& result() const;
   const FilmSpec& spec() const;
 

@@ -373,9 +373,77 @@ void readJeffcott(const std::string& file, const toml::table& root, TableReader&
 
 }  // namespace
 
+// [runup], [thermal], [contact]: the run-up's settings (core/runup/RunUpSettings.h).
+void readRunUp(const std::string& file, const toml::table& root, TableReader& top, RotorConfig& cfg) {
+  RunUpSettings& s = cfg.runUp;
+  if (const toml::table* t = subTable(top, root, "runup")) {
+    TableReader r(file, *t, "runup", cfg);
+    s.startSpeedHz = r.number("start_speed_Hz", "Hz", kPositive, s.startSpeedHz);
+    s.endSpeedHz = r.number("end_speed_Hz", "Hz", kPositive, s.endSpeedHz);
+    s.duration = r.number("duration_s", "s", kPositive, s.duration);
+    r.consumed("speed_table");
+    if (const toml::node* n = t->get("speed_table")) {
+      const toml::array* a = n->as_array();
+      auto bad = [&](const toml::node* at) {
+        return InputError(fmt::format("{}: runup.speed_table: must be [[time_s, speed_Hz], ...] with at least two rows",
+                                      r.where(at)));
+      };
+      if (!a || a->size() < 2) throw bad(n);
+      for (const auto& row : *a) {
+        const toml::array* pair = row.as_array();
+        if (!pair || pair->size() != 2) throw bad(&row);
+        const auto time = (*pair)[0].value<double>(), speed = (*pair)[1].value<double>();
+        if (!time || !speed) throw bad(&row);
+        s.tableTimes.push_back(*time);
+        s.tableSpeedsHz.push_back(*speed);
+      }
+    }
+    CavitationModel model = s.model;
+    const std::string name = r.string("model", {"two-phase", "half-sommerfeld", "elrod", "short-bearing"}, "two-phase");
+    parseCavitationModel(name, model);
+    s.model = model;
+    s.innerCellsCircumferential = r.integer("inner_cells_circumferential", 16, 4096, s.innerCellsCircumferential);
+    s.innerCellsAxial = r.integer("inner_cells_axial", 2, 1024, s.innerCellsAxial);
+    s.outerCellsCircumferential = r.integer("outer_cells_circumferential", 16, 4096, s.outerCellsCircumferential);
+    s.outerCellsAxial = r.integer("outer_cells_axial", 2, 1024, s.outerCellsAxial);
+    s.centrifugalHolePressure = r.string("centrifugal_hole_pressure", {"on", "off"}, "off") == "on";
+    s.temperatureTable = r.name("temperature_table", "");
+    s.integrator = r.string("integrator", {"ros2", "cvode"}, s.integrator);
+    s.relativeTolerance = r.number("relative_tolerance", "-", {1e-9, 0.1, false, false}, s.relativeTolerance);
+    s.displacementTolerance = r.number("displacement_tolerance_m", "m", {1e-16, 1e-6, false, false}, s.displacementTolerance);
+    s.jacobianReuse = r.integer("jacobian_reuse_steps", 1, 1000, s.jacobianReuse);
+    s.reductionCutoffHz = r.number("reduction_cutoff_Hz", "Hz", kNonNegative, s.reductionCutoffHz);
+    s.sampleRate = r.number("sample_rate_Hz", "Hz", {100.0, 1e7, false, false}, s.sampleRate);
+    s.fieldInterval = r.number("field_interval_ms", "ms", kPositive, s.fieldInterval * 1e3, 1e-3);
+    s.checkpointInterval = r.number("checkpoint_interval_ms", "ms", kPositive, s.checkpointInterval * 1e3, 1e-3);
+    r.finish();
+  }
+  if (const toml::table* t = subTable(top, root, "thermal")) {
+    TableReader r(file, *t, "thermal", cfg);
+    s.alphaShaft = r.number("alpha_shaft_1_K", "1/K", closed(0.0, 1e-4), s.alphaShaft);
+    s.alphaRing = r.number("alpha_ring_1_K", "1/K", closed(0.0, 1e-4), s.alphaRing);
+    s.alphaHousing = r.number("alpha_housing_1_K", "1/K", closed(0.0, 1e-4), s.alphaHousing);
+    s.assemblyTemperature = r.number("assembly_temperature_C", "degC", closed(-50.0, 300.0), s.assemblyTemperature - 273.15) + 273.15;
+    r.finish();
+  }
+  if (const toml::table* t = subTable(top, root, "contact")) {
+    TableReader r(file, *t, "contact", cfg);
+    ContactParameters& c = s.contact;
+    c.roughnessOverlap = r.number("roughness_overlap_um", "um", kPositive, c.roughnessOverlap * 1e6, 1e-6);
+    c.friction = r.number("friction_coefficient", "-", closed(0.0, 1.0), c.friction);
+    c.slipSpeed = r.number("slip_speed_m_s", "m/s", kPositive, c.slipSpeed);
+    s.contactRestitution = r.number("restitution", "-", {0.0, 1.0, true, false}, s.contactRestitution);
+    s.contactImpactSpeed = r.number("impact_speed_m_s", "m/s", kPositive, s.contactImpactSpeed);
+    s.contactStiffness = r.number("stiffness_N_m", "N/m", kNonNegative, 0.0);
+    r.finish();
+  }
+  s.contact.damping = huntCrossleyDamping(s.contactRestitution, s.contactImpactSpeed);
+}
+
 RotorConfig parseRotorConfig(std::string_view text, const std::string& sourceName) {
   RotorConfig cfg;
   cfg.source = sourceName;
+  cfg.text = std::string(text);
   toml::table root;
   try {
     root = toml::parse(text, sourceName);
@@ -423,6 +491,7 @@ RotorConfig parseRotorConfig(std::string_view text, const std::string& sourceNam
     readTimoshenko(sourceName, root, top, cfg);
     for (auto& b : cfg.rotor.bearings) b.film.oil = cfg.oil;
   }
+  readRunUp(sourceName, root, top, cfg);
   top.finish();
   return cfg;
 }

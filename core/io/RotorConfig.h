@@ -11,6 +11,7 @@
 #include "core/oil/OilProperties.h"
 #include "core/rotor/RotorModel.h"
 #include "core/rotor/RotorSpec.h"
+#include "core/runup/RunUpSettings.h"
 
 namespace rotorsim {
 
@@ -20,6 +21,8 @@ struct RotorConfig {
   RotorSpec rotor;          // type = "timoshenko"
   JeffcottSpec jeffcott;    // type = "jeffcott"
   OilSpec oil;              // [oil], copied into every film bearing
+  RunUpSettings runUp;      // [runup], [thermal], [contact]
+  std::string text;         // the TOML as read (stored in run files)
   // Table 1 comparison: [rotor] reference_mass_g / reference_polar_inertia_kg_m2 (0 if absent).
   double referenceMass = 0.0, referencePolarInertia = 0.0;
   // The lumped inertia added at a disk to reach its polar_inertia_target_kg_m2 [kg m^2].

@@ -48,6 +48,29 @@ const FloatingRingLoads& FloatingRingBearing::step(const BodyMotion& journal, co
   return collect();
 }
 
+const FloatingRingLoads& FloatingRingBearing::stepInnerFilm(const BodyMotion& journal, const BodyMotion& ring,
+                                                           double dt) {
+  inner_.step(innerKinematics(journal, ring), dt);
+  return collect();
+}
+
+void FloatingRingBearing::setOperatingConditions(double innerViscosity, double innerTemperature,
+                                                 double innerClearance, double outerViscosity,
+                                                 double outerTemperature, double outerClearance) {
+  inner_.setOperatingConditions(innerViscosity, innerTemperature, innerClearance);
+  outer_.setOperatingConditions(outerViscosity, outerTemperature, outerClearance);
+}
+
+void FloatingRingBearing::saveState(double* out) const {
+  inner_.saveState(out);
+  outer_.saveState(out + inner_.stateSize());
+}
+
+void FloatingRingBearing::restoreState(const double* in) {
+  inner_.restoreState(in);
+  outer_.restoreState(in + inner_.stateSize());
+}
+
 void FloatingRingBearing::acceptStep() {
   inner_.acceptStep();
   outer_.acceptStep();

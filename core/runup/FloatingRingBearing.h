@@ -34,8 +34,23 @@ class FloatingRingBearing {
   const FloatingRingLoads& solveStationary(const BodyMotion& journal, const BodyMotion& ring);
   // Both films over dt > 0 from their last accepted state; the history is not changed.
   const FloatingRingLoads& step(const BodyMotion& journal, const BodyMotion& ring, double dt);
+  // Only the inner film over dt, combined with the outer film's last result: the journal's
+  // state does not reach the outer film (the Jacobian's journal columns).
+  const FloatingRingLoads& stepInnerFilm(const BodyMotion& journal, const BodyMotion& ring, double dt);
   // The last step becomes the films' history (call once per accepted integrator step).
   void acceptStep();
+
+  // Viscosity [Pa s], temperature [K] and clearance [m] of each film (MODEL.md §4).
+  void setOperatingConditions(double innerViscosity, double innerTemperature, double innerClearance,
+                              double outerViscosity, double outerTemperature, double outerClearance);
+  // The films' histories for a checkpoint (inner, then outer).
+  int stateSize() const { return inner_.stateSize() + outer_.stateSize(); }
+  void saveState(double* out) const;
+  void restoreState(const double* in);
+
+  const FilmSpec& innerSpec() const { return inner_.spec(); }
+  const FilmSpec& outerSpec() const { return outer_.spec(); }
+  const FloatingRingLoads& loads() const { return loads_; }
 
   const FilmResult& innerFilm() const { return inner_.result(); }
   const FilmResult& outerFilm() const { return outer_.result(); }

@@ -1,0 +1,54 @@
+#pragma once
+// What a run-up does besides the rotor itself: the speed profile, the cavitation model and
+// film grids, temperatures and thermal clearances, contact, the integrator and what is
+// recorded. Plain data, SI units; read from the config's [runup], [thermal] and [contact]
+// tables (core/io/RotorConfig, README "Run-up config"), defaults as MODEL.md gives them.
+#include <string>
+#include <vector>
+
+#include "core/film/FilmSpec.h"
+#include "core/runup/ContactLaw.h"
+
+namespace rotorsim {
+
+struct RunUpSettings {
+  // Speed profile (paper Sect. 3): linear ramp, or a (time, speed) table when one is given.
+  double startSpeedHz = 333.0, endSpeedHz = 3000.0;
+  double duration = 5.0;                         // [s]
+  std::vector<double> tableTimes, tableSpeedsHz;  // [s], [Hz]
+
+  CavitationModel model = CavitationModel::TwoPhase;
+  // Film grids (README "Grid study"): inner films 128 x 24, outer films 64 x 16.
+  int innerCellsCircumferential = 128, innerCellsAxial = 24;
+  int outerCellsCircumferential = 64, outerCellsAxial = 16;
+  // Pressure at the inner film's hole mouths lowered by the centrifugal head of the oil
+  // column turning with the ring (MODEL.md §2, an option): p = p_s - rho w_R^2 (R_a^2 - R_i^2) / 2.
+  bool centrifugalHolePressure = false;
+
+  // Temperatures over speed (CSV, core/oil/TemperatureTable.h); empty = the built-in
+  // estimate assets/temperatures_default.csv.
+  std::string temperatureTable;
+  double alphaShaft = 11.5e-6, alphaRing = 11.5e-6, alphaHousing = 11.5e-6;  // [1/K]
+  double assemblyTemperature = 293.15;  // [K], where Table 3's clearances hold
+
+  // Contact once a film closes (core/runup/ContactLaw.h); the stiffness of each film is the
+  // line-contact E* L of its own length unless contactStiffness > 0.
+  ContactParameters contact;
+  double contactRestitution = 0.5, contactImpactSpeed = 0.05;  // -> Hunt-Crossley alpha
+  double contactStiffness = 0.0;                                // [N/m], 0 = from E and L
+
+  // Integrator (core/dynamics): "ros2" (default, measured faster; README) or "cvode".
+  std::string integrator = "ros2";
+  double relativeTolerance = 1e-4;
+  double displacementTolerance = 1e-10;  // absolute, on displacements [m]
+  int jacobianReuse = 5;                 // ROS2: accepted steps per finite-difference Jacobian
+  // Shaft reduction (core/rotor/CraigBamptonReduction.h): interior modes kept below this.
+  double reductionCutoffHz = 40000.0;
+
+  // Recording (run.h5): time series rate, field snapshot interval, checkpoint interval.
+  double sampleRate = 10000.0;       // [Hz]: Nyquist 5 kHz > 1.25 x 3000 Hz
+  double fieldInterval = 0.025;      // [s]
+  double checkpointInterval = 0.05;  // [s]
+};
+
+}  // namespace rotorsim
