@@ -15,7 +15,7 @@
 namespace rotorsim {
 namespace {
 
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;
 
 // HDF5 prints its error stack to stderr by default; failures here become exceptions with
 // a message instead. The setting is per thread in a thread-safe libhdf5.
@@ -217,7 +217,10 @@ constexpr ChannelDef kChannels[] = {
     {"time_s", 0},          {"rotor_speed_Hz", 0},  {"dof", 1},           {"ring_speed_Hz", 2},
     {"film_force_x_N", 3},  {"film_force_y_N", 3},  {"torque_inner_Nm", 3}, {"torque_outer_Nm", 3},
     {"h_min_m", 3},         {"p_max_Pa", 3},        {"F_min", 3},         {"contact", 4},
+    {"clearance_m", 3},
 };
+// Channels from this index on are absent in files of format 1: optional on read and resume.
+constexpr int kFirstOptionalChannel = 12;
 constexpr int kChannelCount = sizeof(kChannels) / sizeof(kChannels[0]);
 
 std::size_t columnsOf(int kind, const RunLayout& l) {
@@ -246,9 +249,36 @@ RunLayout readLayout(hid_t file, const std::string& path) {
       Handle g(check(H5Gopen2(fields, name.c_str(), H5P_DEFAULT), "H5Gopen", name));
       l.filmCellsCircumferential.push_back(readIntAttr(g, "N_phi", path));
       l.filmCellsAxial.push_back(readIntAttr(g, "N_z", path));
+      if (H5Aexists(g, "radius_m") > 0) {
+        RunFilmGeometry geo;
+        geo.bearing = readStringAttr(g, "bearing", path);
+        geo.radius = readDoubleAttr(g, "radius_m", path);
+        geo.length = readDoubleAttr(g, "length_m", path);
+        geo.clearance = readDoubleAttr(g, "clearance_m", path);
+        geo.innerX = readStringAttr(g, "inner_x", path);
+        geo.innerY = readStringAttr(g, "inner_y", path);
+        geo.outerX = readStringAttr(g, "outer_x", path);
+        geo.outerY = readStringAttr(g, "outer_y", path);
+        l.filmGeometry.push_back(std::move(geo));
+      }
     }
+    // All or none: a file with geometry on only some films is not one this writer made.
+    if (!l.filmGeometry.empty() && l.filmGeometry.size() != l.filmNames.size())
+      throw InputError(fmt::format("{}: film geometry on only {} of {} films", path,
+                                   l.filmGeometry.size(), l.filmNames.size()));
   }
   return l;
+}
+
+void writeGeometry(hid_t group, const RunFilmGeometry& geo) {
+  writeStringAttr(group, "bearing", geo.bearing);
+  writeScalarAttr(group, "radius_m", H5T_NATIVE_DOUBLE, geo.radius);
+  writeScalarAttr(group, "length_m", H5T_NATIVE_DOUBLE, geo.length);
+  writeScalarAttr(group, "clearance_m", H5T_NATIVE_DOUBLE, geo.clearance);
+  writeStringAttr(group, "inner_x", geo.innerX);
+  writeStringAttr(group, "inner_y", geo.innerY);
+  writeStringAttr(group, "outer_x", geo.outerX);
+  writeStringAttr(group, "outer_y", geo.outerY);
 }
 
 constexpr const char* kCheckpointSlots[2] = {"checkpoint_0", "checkpoint_1"};
@@ -294,7 +324,7 @@ struct RunFileWriter::Impl {
   };
   Channel channels[kChannelCount];
   struct Film {
-    Handle group, p, F, time;
+    Handle group, p, F, h, time;  // h: created with the first snapshot that has a gap
     hsize_t snapshots = 0;
   };
   std::vector<Film> films;
@@ -321,7 +351,7 @@ RunSample RunSample::sizedFor(const RunLayout& l) {
   s.dof.assign(l.dofNames.size(), 0.0);
   s.ringSpeed.assign(l.ringNames.size(), 0.0);
   for (auto* v : {&s.filmForceX, &s.filmForceY, &s.torqueInner, &s.torqueOuter, &s.minGap,
-                  &s.maxPressure, &s.minFraction})
+                  &s.maxPressure, &s.minFraction, &s.clearance})
     v->assign(nf, 0.0);
   s.contact.assign(nf, 0);
   return s;
@@ -340,6 +370,8 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunLayout& layout, c
   const std::size_t nf = layout.filmNames.size();
   if (layout.filmCellsCircumferential.size() != nf || layout.filmCellsAxial.size() != nf)
     throw std::invalid_argument("RunFileWriter: one grid size per film needed");
+  if (!layout.filmGeometry.empty() && layout.filmGeometry.size() != nf)
+    throw std::invalid_argument("RunFileWriter: film geometry must be empty or one per film");
   for (const auto& n : layout.filmNames)
     if (n.empty() || n.find('/') != std::string::npos || n == ".")
       throw std::invalid_argument("RunFileWriter: film name '" + n + "' is not a valid group name");
@@ -379,6 +411,7 @@ RunFileWriter::RunFileWriter(const std::string& path, const RunLayout& layout, c
     film.group = Handle(check(H5Gcreate2(impl->fields, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate", name));
     writeScalarAttr(film.group, "N_phi", H5T_NATIVE_INT, layout.filmCellsCircumferential[f]);
     writeScalarAttr(film.group, "N_z", H5T_NATIVE_INT, layout.filmCellsAxial[f]);
+    if (!layout.filmGeometry.empty()) writeGeometry(film.group, layout.filmGeometry[f]);
     film.time = createSeries(film.group, "time_s", H5T_NATIVE_DOUBLE, 0, 64);
     film.p = createField(film.group, "p_Pa", layout.filmCellsCircumferential[f], layout.filmCellsAxial[f]);
     film.F = createField(film.group, "F", layout.filmCellsCircumferential[f], layout.filmCellsAxial[f]);
@@ -409,6 +442,8 @@ RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, 
   for (int c = 0; c < kChannelCount; ++c) {
     auto& ch = impl->channels[c];
     if (kChannels[c].kind != 0 && ch.columns == 0) continue;
+    // A format-1 file has no clearance_m: it stays without (the rows written are dropped).
+    if (c >= kFirstOptionalChannel && H5Lexists(impl->series, kChannels[c].name, H5P_DEFAULT) <= 0) continue;
     ch.ds = Handle(check(H5Dopen2(impl->series, kChannels[c].name, H5P_DEFAULT), "H5Dopen", kChannels[c].name));
     hsize_t dims[2] = {keep, ch.columns};
     checkStatus(H5Dset_extent(ch.ds, dims), "H5Dset_extent", kChannels[c].name);
@@ -419,11 +454,14 @@ RunFileWriter RunFileWriter::reopen(const std::string& path, double resumeTime, 
     film.time = Handle(check(H5Dopen2(film.group, "time_s", H5P_DEFAULT), "H5Dopen", name));
     film.p = Handle(check(H5Dopen2(film.group, "p_Pa", H5P_DEFAULT), "H5Dopen", name));
     film.F = Handle(check(H5Dopen2(film.group, "F", H5P_DEFAULT), "H5Dopen", name));
+    if (H5Lexists(film.group, "h_m", H5P_DEFAULT) > 0)
+      film.h = Handle(check(H5Dopen2(film.group, "h_m", H5P_DEFAULT), "H5Dopen", name));
     const auto t = readAll<double>(film.group, "time_s", H5T_NATIVE_DOUBLE, path);
     film.snapshots = static_cast<hsize_t>(std::upper_bound(t.begin(), t.end(), resumeTime) - t.begin());
     hsize_t d1[1] = {film.snapshots};
     checkStatus(H5Dset_extent(film.time, d1), "H5Dset_extent", name);
-    for (hid_t ds : {film.p.id, film.F.id}) {
+    for (hid_t ds : {film.p.id, film.F.id, film.h.id}) {
+      if (ds < 0) continue;
       Handle sp(H5Dget_space(ds));
       hsize_t d3[3];
       H5Sget_simple_extent_dims(sp, d3, nullptr);
@@ -460,7 +498,7 @@ void RunFileWriter::appendSample(const RunSample& s) {
   if (s.dof.size() != l.dofNames.size() || s.ringSpeed.size() != l.ringNames.size() ||
       s.filmForceX.size() != nf || s.filmForceY.size() != nf || s.torqueInner.size() != nf ||
       s.torqueOuter.size() != nf || s.minGap.size() != nf || s.maxPressure.size() != nf ||
-      s.minFraction.size() != nf || s.contact.size() != nf)
+      s.minFraction.size() != nf || s.contact.size() != nf || s.clearance.size() != nf)
     throw std::invalid_argument("RunFileWriter::appendSample: sample does not match the layout");
   auto& ch = impl_->channels;
   const std::size_t r = buffered_;
@@ -481,6 +519,7 @@ void RunFileWriter::appendSample(const RunSample& s) {
     put(ch[9], s.maxPressure.data());
     put(ch[10], s.minFraction.data());
     std::copy(s.contact.begin(), s.contact.end(), ch[11].blockBytes.begin() + r * nf);
+    put(ch[12], s.clearance.data());
   }
   impl_->lastTime = s.time;
   if (++buffered_ >= static_cast<std::size_t>(impl_->blockSamples)) flush();
@@ -505,19 +544,27 @@ void RunFileWriter::flush() {
 }
 
 void RunFileWriter::appendFields(int film, double time, std::span<const double> p,
-                                 std::span<const double> F) {
+                                 std::span<const double> F, std::span<const double> h) {
   if (film < 0 || film >= static_cast<int>(impl_->films.size()))
     throw std::invalid_argument("RunFileWriter::appendFields: no such film");
   const std::size_t cells = static_cast<std::size_t>(layout_.filmCellsCircumferential[film]) *
                             static_cast<std::size_t>(layout_.filmCellsAxial[film]);
   if (p.size() != cells || F.size() != cells)
     throw std::invalid_argument("RunFileWriter::appendFields: field size does not match the grid");
+  if (!h.empty() && h.size() != cells)
+    throw std::invalid_argument("RunFileWriter::appendFields: gap size does not match the grid");
   QuietHdf5 quiet;
   auto& f = impl_->films[film];
   const std::string& name = layout_.filmNames[film];
+  // h_m rows must line up with time_s rows: a gap with every snapshot of the film or none.
+  if (h.empty() != (f.h.id < 0) && !(f.h.id < 0 && f.snapshots == 0))
+    throw std::invalid_argument("RunFileWriter::appendFields: give the gap with every snapshot of a film or with none");
+  if (!h.empty() && f.h.id < 0)
+    f.h = createField(f.group, "h_m", layout_.filmCellsCircumferential[film], layout_.filmCellsAxial[film]);
   writeRows(f.time, H5T_NATIVE_DOUBLE, f.snapshots, 1, &time, name.c_str());
   writeRows(f.p, H5T_NATIVE_DOUBLE, f.snapshots, 1, p.data(), name.c_str());
   writeRows(f.F, H5T_NATIVE_DOUBLE, f.snapshots, 1, F.data(), name.c_str());
+  if (!h.empty()) writeRows(f.h, H5T_NATIVE_DOUBLE, f.snapshots, 1, h.data(), name.c_str());
   ++f.snapshots;
   checkStatus(H5Fflush(impl_->file, H5F_SCOPE_LOCAL), "H5Fflush", impl_->path);
 }
@@ -637,11 +684,13 @@ RunData readRunFile(const std::string& path) {
     s.maxPressure = read("p_max_Pa", nf);
     s.minFraction = read("F_min", nf);
     if (nf > 0) s.contact = readAll<std::uint8_t>(ts, "contact", H5T_NATIVE_UINT8, path);
+    if (nf > 0 && H5Lexists(ts, "clearance_m", H5P_DEFAULT) > 0) s.clearance = read("clearance_m", nf);
     // Every channel must hold the same number of rows, or the file is inconsistent.
     auto rowsOk = [n](const auto& v, std::size_t cols) { return v.size() == n * cols; };
     if (s.rotorSpeed.size() != n || !rowsOk(s.dof, l.dofNames.size()) ||
         !rowsOk(s.ringSpeed, l.ringNames.size()) || !rowsOk(s.filmForceX, nf) ||
-        !rowsOk(s.minFraction, nf) || !rowsOk(s.contact, nf))
+        !rowsOk(s.minFraction, nf) || !rowsOk(s.contact, nf) ||
+        (!s.clearance.empty() && !rowsOk(s.clearance, nf)))
       throw InputError(fmt::format("{}: inconsistent /timeseries (channels of different lengths)", path));
     if (nf > 0) {
       Handle fields(check(H5Gopen2(file, "fields", H5P_DEFAULT), "H5Gopen", "/fields"));
@@ -683,6 +732,20 @@ FieldSnapshot readFieldSnapshot(const std::string& path, int film, std::size_t i
     Handle mspace(H5Screate_simple(3, count, nullptr));
     out->assign(cells, 0.0);
     checkStatus(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, out->data()), "H5Dread", name);
+  }
+  if (H5Lexists(g, "h_m", H5P_DEFAULT) > 0) {
+    Handle ds(check(H5Dopen2(g, "h_m", H5P_DEFAULT), "H5Dopen", "h_m"));
+    Handle fspace(H5Dget_space(ds));
+    hsize_t dims[3] = {0, 0, 0};
+    H5Sget_simple_extent_dims(fspace, dims, nullptr);
+    if (index < dims[0]) {
+      hsize_t start[3] = {index, 0, 0};
+      hsize_t count[3] = {1, hsize_t(snap.cellsCircumferential), hsize_t(snap.cellsAxial)};
+      H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+      Handle mspace(H5Screate_simple(3, count, nullptr));
+      snap.gap.assign(cells, 0.0);
+      checkStatus(H5Dread(ds, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, snap.gap.data()), "H5Dread", "h_m");
+    }
   }
   return snap;
 }

@@ -2,7 +2,7 @@
 // The run file `run.h5` of `rotorsim run` (HDF5, C API). Layout, readable with h5py:
 //
 //   /meta                       group; attributes:
-//       format_version  int     1
+//       format_version  int     2 (1: no film geometry, no clearance_m, no h_m; still readable)
 //       program_version string  rotorsim version that wrote the file
 //       model           string  cavitation model ("two-phase", "half-sommerfeld", ...)
 //       status          string  "complete" | "interrupted" | "failed: <why>"
@@ -25,11 +25,17 @@
 //     p_max_Pa          [n, n_films]   maximum pressure (absolute) [Pa]
 //     F_min             [n, n_films]   minimum lubricant fraction [-]
 //     contact           [n, n_films]   uint8, 1 while the contact law carries load
+//     clearance_m       [n, n_films]   operating radial clearance (thermal) [m]; optional
 //     film_names        [n_films]
 //   /fields/<film name>         group per film; attributes N_phi, N_z (int)
+//       and, optional (all or none; see RunFilmGeometry):
+//       bearing string, radius_m double, length_m double, clearance_m double (at the start),
+//       inner_x, inner_y, outer_x, outer_y string (dof names; outer_* "" = the housing)
 //     time_s            [n_snap]              snapshot times [s]
 //     p_Pa              [n_snap, N_phi, N_z]  pressure (absolute) [Pa], cell (i, j) = (phi, z)
 //     F                 [n_snap, N_phi, N_z]  lubricant fraction [-]
+//     h_m               [n_snap, N_phi, N_z]  film thickness [m]; optional (only when the
+//                                             writer gave a gap with every snapshot)
 //   /checkpoint_0, /checkpoint_1  the last two solver checkpoints (see writeCheckpoint);
 //       attributes time_s, valid (int), sequence (int); one double dataset per named part
 // Datasets with zero columns (no rings, no films) are omitted.
@@ -46,9 +52,21 @@
 
 namespace rotorsim {
 
+// Where a film is and how big: what turns dof columns into eccentricities (Eq. 17) and
+// draws a film's unrolled fields to scale.
+struct RunFilmGeometry {          // one per film, same order as RunLayout::filmNames
+  std::string bearing;            // station name, e.g. "B1"
+  double radius = 0.0;            // radius of the film's inner body surface R [m]
+  double length = 0.0;            // axial film length L [m]
+  double clearance = 0.0;         // nominal radial clearance at the run's start [m]
+  std::string innerX, innerY;     // dof names (RunLayout::dofNames) of the inner body's centre
+  std::string outerX, outerY;     // dof names of the outer body's centre; empty = the housing
+};
+
 struct RunLayout {
   std::vector<std::string> dofNames, ringNames, filmNames;
   std::vector<int> filmCellsCircumferential, filmCellsAxial;  // N_phi, N_z per film
+  std::vector<RunFilmGeometry> filmGeometry;  // empty (files of format 1), or one per film
   double sampleRate = 0.0;     // [Hz]
   double fieldInterval = 0.0;  // [s]
 };
@@ -66,6 +84,7 @@ struct RunSample {
   std::vector<double> filmForceX, filmForceY, torqueInner, torqueOuter;  // n_films
   std::vector<double> minGap, maxPressure, minFraction;                   // n_films
   std::vector<std::uint8_t> contact;                                      // n_films
+  std::vector<double> clearance;  // n_films, operating radial clearance [m]
   static RunSample sizedFor(const RunLayout& layout);
 };
 
@@ -77,6 +96,7 @@ struct RunTimeseries {
   std::vector<double> filmForceX, filmForceY, torqueInner, torqueOuter;
   std::vector<double> minGap, maxPressure, minFraction;
   std::vector<std::uint8_t> contact;
+  std::vector<double> clearance;  // empty when the file has no clearance_m
 };
 
 struct RunData {
@@ -99,6 +119,7 @@ struct FieldSnapshot {
   double time = 0.0;
   int cellsCircumferential = 0, cellsAxial = 0;
   std::vector<double> pressure, fraction;  // N_phi * N_z, cell (i, j) at i * N_z + j
+  std::vector<double> gap;                 // [m], same cells; empty when the file has no h_m
 };
 
 // Column c of a row-major [samples x columns] array.
@@ -126,9 +147,10 @@ class RunFileWriter {
   // blockSamples rows the block is appended and the file flushed. Sizes must match the
   // layout (std::invalid_argument).
   void appendSample(const RunSample& sample);
-  // Appends one snapshot of a film's fields and flushes.
+  // Appends one snapshot of a film's fields and flushes. The gap h [m] is optional but must
+  // be given with every snapshot of the film or with none (std::invalid_argument otherwise).
   void appendFields(int film, double time, std::span<const double> pressure,
-                    std::span<const double> fraction);
+                    std::span<const double> fraction, std::span<const double> gap = {});
   void flush();  // writes buffered rows, updates stop_time_s, H5Fflush
   // Flushes the buffered rows, then stores a checkpoint crash-safely: two slots are used in
   // turn, a slot is marked invalid while it is rewritten and valid only after the data are

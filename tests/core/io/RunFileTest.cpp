@@ -59,6 +59,7 @@ void fillSample(RunSample& s, int k, double offset = 0.0) {
     s.maxPressure[f] = 1e5 * (1 + k) + f;
     s.minFraction[f] = 1.0 - 1e-3 * k - 0.1 * f;
     s.contact[f] = static_cast<std::uint8_t>((k + f) % 2);
+    s.clearance[f] = 8.5e-6 * (1.0 - 1e-4 * k) + 1e-6 * f;
   }
 }
 
@@ -82,6 +83,9 @@ void expectSample(const RunData& run, std::size_t k, double offset = 0.0) {
     EXPECT_EQ(ts.maxPressure[k * nf + f], s.maxPressure[f]);
     EXPECT_EQ(ts.minFraction[k * nf + f], s.minFraction[f]);
     EXPECT_EQ(ts.contact[k * nf + f], s.contact[f]);
+    if (!ts.clearance.empty()) {
+      EXPECT_EQ(ts.clearance[k * nf + f], s.clearance[f]);
+    }
   }
 }
 
@@ -134,6 +138,112 @@ TEST(RunFile, RoundTripIsBitExact) {
   EXPECT_EQ(dofColumn(run, "S2.y")[10], run.series.dof[10 * 3 + 1]);
   EXPECT_THROW(dofColumn(run, "S9.x"), InputError);
   EXPECT_THROW(readFieldSnapshot(path.string(), 0, 3), InputError);
+  fs::remove(path);
+}
+
+RunLayout layoutWithGeometry() {
+  RunLayout l = testLayout();
+  l.dofNames = {"B1.shaft.x", "B1.shaft.y", "B1.ring.x", "B1.ring.y"};
+  RunFilmGeometry inner{"B1", 3.75e-3, 5e-3, 8.5e-6, "B1.shaft.x", "B1.shaft.y", "B1.ring.x", "B1.ring.y"};
+  RunFilmGeometry outer{"B1", 6.465e-3, 8e-3, 30e-6, "B1.ring.x", "B1.ring.y", "", ""};
+  l.filmGeometry = {inner, outer};
+  return l;
+}
+
+TEST(RunFile, FilmGeometryClearanceAndGapRoundTrip) {
+  const auto path = tempFile("geometry.h5");
+  const RunLayout layout = layoutWithGeometry();
+  {
+    RunFileWriter w(path.string(), layout, testMeta(), 4);
+    RunSample s = RunSample::sizedFor(layout);
+    ASSERT_EQ(s.clearance.size(), 2u);
+    for (int k = 0; k < 10; ++k) {
+      fillSample(s, k);
+      w.appendSample(s);
+      if (k % 5 == 0) {
+        // film 0 with its gap, film 1 without: the gap is per film
+        w.appendFields(0, s.time, field(0, k, 32, 1e5), field(0, k, 32, 0.5), field(0, k, 32, 1e-6));
+        w.appendFields(1, s.time, field(1, k, 18, 1e5), field(1, k, 18, 0.5));
+      }
+    }
+    // h_m rows must line up with the snapshots: a gap now missing (film 0) or appearing
+    // late (film 1) is refused.
+    EXPECT_THROW(w.appendFields(0, 1.0, field(0, 9, 32, 1e5), field(0, 9, 32, 0.5)), std::invalid_argument);
+    EXPECT_THROW(w.appendFields(1, 1.0, field(1, 9, 18, 1e5), field(1, 9, 18, 0.5), field(1, 9, 18, 1e-6)),
+                 std::invalid_argument);
+    EXPECT_THROW(w.appendFields(0, 1.0, field(0, 9, 32, 1e5), field(0, 9, 32, 0.5), field(0, 9, 5, 1e-6)),
+                 std::invalid_argument);
+    w.finish("complete", 9 / 20000.0);
+  }
+  const RunData run = readRunFile(path.string());
+  ASSERT_EQ(run.layout.filmGeometry.size(), 2u);
+  for (int f = 0; f < 2; ++f) {
+    const auto &a = run.layout.filmGeometry[f], &b = layout.filmGeometry[f];
+    EXPECT_EQ(a.bearing, b.bearing);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.length, b.length);
+    EXPECT_EQ(a.clearance, b.clearance);
+    EXPECT_EQ(a.innerX, b.innerX);
+    EXPECT_EQ(a.innerY, b.innerY);
+    EXPECT_EQ(a.outerX, b.outerX);
+    EXPECT_EQ(a.outerY, b.outerY);
+  }
+  ASSERT_EQ(run.series.clearance.size(), 20u);
+  for (std::size_t k = 0; k < 10; ++k) expectSample(run, k);
+  const FieldSnapshot s0 = readFieldSnapshot(path.string(), 0, 1);
+  EXPECT_EQ(s0.gap, field(0, 5, 32, 1e-6));
+  EXPECT_EQ(s0.pressure, field(0, 5, 32, 1e5));
+  EXPECT_TRUE(readFieldSnapshot(path.string(), 1, 1).gap.empty());
+  // Resume keeps geometry and truncates h_m with the snapshots.
+  {
+    RunFileWriter w = RunFileWriter::reopen(path.string(), 4 / 20000.0);
+    EXPECT_EQ(w.layout().filmGeometry.size(), 2u);
+    w.appendFields(0, 7 / 20000.0, field(0, 7, 32, 1e5), field(0, 7, 32, 0.5), field(0, 7, 32, 1e-6));
+    w.finish("complete", 7 / 20000.0);
+  }
+  EXPECT_EQ(readFieldSnapshot(path.string(), 0, 1).gap, field(0, 7, 32, 1e-6));
+  EXPECT_EQ(readRunFile(path.string()).layout.filmGeometry[1].clearance, 30e-6);
+  fs::remove(path);
+}
+
+// A file of format 1 (before geometry, clearance_m and h_m) must stay readable and resumable.
+// Made here by deleting the new parts of a fresh file with the HDF5 API.
+TEST(RunFile, FormatOneFileWithoutTheNewPartsStaysReadable) {
+  const auto path = tempFile("format1.h5");
+  const RunLayout layout = testLayout();
+  {
+    RunFileWriter w(path.string(), layout, testMeta(), 4);
+    RunSample s = RunSample::sizedFor(layout);
+    for (int k = 0; k < 8; ++k) {
+      fillSample(s, k);
+      w.appendSample(s);
+    }
+    w.appendFields(0, 0.0, field(0, 0, 32, 1e5), field(0, 0, 32, 0.5));
+    w.finish("complete", 7 / 20000.0);
+  }
+  {
+    hid_t file = H5Fopen(path.string().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    ASSERT_GE(H5Ldelete(file, "/timeseries/clearance_m", H5P_DEFAULT), 0);
+    H5Fclose(file);
+  }
+  const RunData run = readRunFile(path.string());
+  EXPECT_TRUE(run.layout.filmGeometry.empty());
+  EXPECT_TRUE(run.series.clearance.empty());
+  ASSERT_EQ(run.series.samples, 8u);
+  expectSample(run, 7);
+  EXPECT_TRUE(readFieldSnapshot(path.string(), 0, 0).gap.empty());
+  {
+    RunFileWriter w = RunFileWriter::reopen(path.string(), 3 / 20000.0);
+    RunSample s = RunSample::sizedFor(w.layout());
+    fillSample(s, 4, 1.0);
+    w.appendSample(s);
+    w.finish("complete", 4 / 20000.0);
+  }
+  const RunData resumed = readRunFile(path.string());
+  ASSERT_EQ(resumed.series.samples, 5u);
+  EXPECT_TRUE(resumed.series.clearance.empty());
+  expectSample(resumed, 4, 1.0);
   fs::remove(path);
 }
 
