@@ -18,9 +18,11 @@ struct RunUpSettings {
   std::vector<double> tableTimes, tableSpeedsHz;  // [s], [Hz]
 
   CavitationModel model = CavitationModel::TwoPhase;
-  // Film grids (README "Grid study"): inner films 128 x 24, outer films 64 x 16.
-  int innerCellsCircumferential = 128, innerCellsAxial = 24;
-  int outerCellsCircumferential = 64, outerCellsAxial = 16;
+  // Film grids. The grid study's 1 %-load grids (inner 128 x 24, outer 64 x 16, README "Grid
+  // study") make a full run-up take hours on two cores; the run-up defaults to one level
+  // coarser (inner 64 x 16, outer 32 x 8), measured in README "Run-up speed and accuracy".
+  int innerCellsCircumferential = 64, innerCellsAxial = 16;
+  int outerCellsCircumferential = 32, outerCellsAxial = 8;
   // Pressure at the inner film's hole mouths lowered by the centrifugal head of the oil
   // column turning with the ring (MODEL.md §2, an option): p = p_s - rho w_R^2 (R_a^2 - R_i^2) / 2.
   bool centrifugalHolePressure = false;
@@ -39,11 +41,16 @@ struct RunUpSettings {
 
   // Integrator (core/dynamics): "ros2" (default, measured faster; README) or "cvode".
   std::string integrator = "ros2";
-  double relativeTolerance = 1e-4;
-  double displacementTolerance = 1e-10;  // absolute, on displacements [m]
-  int jacobianReuse = 5;                 // ROS2: accepted steps per finite-difference Jacobian
-  // Shaft reduction (core/rotor/CraigBamptonReduction.h): interior modes kept below this.
-  double reductionCutoffHz = 40000.0;
+  // ROS2's error estimate is its embedded first-order solution's, so the step falls with
+  // the square root of the tolerance; the second-order solution it advances is far more
+  // accurate than rtol says. 1e-2 with 10 nm on displacements (0.1 % of c_i): README.
+  double relativeTolerance = 1e-2;
+  double displacementTolerance = 1e-8;  // absolute, on displacements [m]
+  int jacobianReuse = 20;               // ROS2: accepted steps per finite-difference Jacobian
+  // Shaft reduction (core/rotor/CraigBamptonReduction.h): interior modes kept below this,
+  // twice the paper's top speed (the fixed-interface modes of the paper rotor are at
+  // 1070, 3648, 4665, 5744, 15557 Hz).
+  double reductionCutoffHz = 6000.0;
 
   // Recording (run.h5): time series rate, field snapshot interval, checkpoint interval.
   double sampleRate = 10000.0;       // [Hz]: Nyquist 5 kHz > 1.25 x 3000 Hz

@@ -425,6 +425,13 @@ std::vector<double> RunUpSystem::initialState(double t0) {
   return y;
 }
 
+void RunUpSystem::restartAt(double t0, std::span<const double> y0) {
+  if (static_cast<int>(y0.size()) != dimension_) throw std::invalid_argument("run-up: initial state has the wrong size");
+  solveBearings(t0, y0, 0.0, Solve::Stationary, true);
+  acceptedTime_ = t0;
+  std::copy(y0.begin(), y0.end(), acceptedState_.begin());
+}
+
 const FilmResult& RunUpSystem::filmResult(int f) const {
   return f % 2 == 0 ? bearings_[f / 2].films->innerFilm() : bearings_[f / 2].films->outerFilm();
 }

@@ -1,0 +1,44 @@
+#pragma once
+// One run-up written to a folder (issue 5): DIR/run.h5 (every DOF, rings, films, fields,
+// checkpoints; core/io/RunFile.h), DIR/timeseries.csv (the main channels) and
+// DIR/summary.json (status, counters, timing). Used by `rotorsim run` and `rotorsim study`.
+//
+// Ctrl-C (SIGINT) or a failure of the integration ends the run with a valid, flushed
+// run.h5 whose status says where and why; `resume` continues it from its last checkpoint and
+// gives the same file as an uninterrupted run.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/film/FilmSpec.h"
+#include "core/runup/RunUpSimulation.h"
+
+namespace rotorsim::app {
+
+struct RunJobOptions {
+  std::string config;                      // TOML path; empty = the built-in paper rotor
+  std::optional<CavitationModel> model;    // overrides [runup] model
+  std::optional<double> duration;          // simulated time to run [s] (default: the whole profile)
+  std::string out = "run";                 // output folder
+  bool resume = false;                     // continue out/run.h5 from its last checkpoint
+  int threads = 2;                         // threads for the films (1 = no worker)
+  bool progress = true;                    // progress lines on stderr
+  // Called after each sample with the simulation at that instant (video frames, tests);
+  // the sample index counts from the start of the run.
+  std::function<void(const RunUpSimulation&, long sample)> onSample;
+};
+
+struct RunJobResult {
+  std::string status;   // "complete", "interrupted: ...", "failed: ..."
+  int exitCode = 0;     // 0 complete, 1 failed, 130 interrupted
+  std::string runFile;  // path of run.h5
+};
+
+// Bad input (config, options, unwritable folder, nothing to resume) throws InputError before
+// anything is computed.
+RunJobResult runRunUpJob(const RunJobOptions& options);
+
+// Asks a running job to stop after the current sample (what SIGINT does).
+void requestStop();
+
+}  // namespace rotorsim::app

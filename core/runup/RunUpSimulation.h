@@ -1,0 +1,77 @@
+#pragma once
+// One run-up from a config (MODEL.md §5): builds the rotor model, its Craig-Bampton
+// reduction, the speed profile and the RunUpSystem, starts it at the static equilibrium and
+// integrates it to the sample instants the caller asks for. What it has computed is handed
+// out as plain run-file rows (core/io/RunFile.h); writing them is the caller's (app/run).
+//
+// Checkpoints: checkpoint() at a sample instant holds the integrator's and the films' state,
+// and restore() continues from it bit for bit (ROS2), provided that both the interrupted and
+// the continued run call markCheckpointInstant() at the same instants (it refreshes the
+// Jacobian there, so both take the same steps afterwards).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/dynamics/TimeIntegrator.h"
+#include "core/io/RotorConfig.h"
+#include "core/io/RunFile.h"
+#include "core/oil/TemperatureTable.h"
+#include "core/rotor/CraigBamptonReduction.h"
+#include "core/runup/RunUpSystem.h"
+
+namespace rotorsim {
+
+// The built-in temperature table (assets/temperatures_default.csv).
+TemperatureTable defaultTemperatureTable();
+// The config's table: the built-in one when settings.temperatureTable is empty, else the
+// file (a relative path is taken from the config file's folder).
+TemperatureTable temperatureTableFor(const RotorConfig& config);
+
+RunUpProfile runUpProfile(const RunUpSettings& s, const std::string& where);
+
+class RunUpSimulation {
+ public:
+  // Throws InputError for configs a run-up cannot simulate (see RunUpSystem).
+  RunUpSimulation(const RotorConfig& config, const TemperatureTable& table, ParallelFor* parallel = nullptr);
+
+  // Names, film geometry, rates: the run file's layout.
+  const RunLayout& layout() const { return layout_; }
+  double startTime() const { return profile_.startTime(); }
+  double endTime() const { return profile_.endTime(); }
+
+  void start();                                  // initial state at startTime()
+  // Starts from a given state instead (films stationary there), e.g. on a known orbit.
+  void startAt(std::span<const double> y0);
+  void restore(const RunCheckpoint& checkpoint);  // continue a run from its checkpoint
+  RunCheckpoint checkpoint() const;
+  void markCheckpointInstant() { integrator_->refreshJacobian(); }
+
+  // Integrates to t (> time()). Throws IntegrationError when the step size collapses or the
+  // state stops being finite.
+  void advanceTo(double t);
+  double time() const { return integrator_->time(); }
+
+  // The row of the run file at the current (accepted) instant; no allocation.
+  void fillSample(RunSample& sample);
+  // Fields of film f at the current instant.
+  const FilmResult& filmFields(int f) const { return system_->filmResult(f); }
+
+  const RunUpSystem& system() const { return *system_; }
+  const ReducedRotor& reduced() const { return reduced_; }
+  const RotorModel& model() const { return model_; }
+  const IntegratorStatistics& statistics() const { return integrator_->statistics(); }
+  const char* integratorName() const;
+
+ private:
+  RotorConfig config_;
+  RotorModel model_;
+  ReducedRotor reduced_;
+  RunUpProfile profile_;
+  std::unique_ptr<RunUpSystem> system_;
+  IntegratorMethod method_ = IntegratorMethod::Rosenbrock2;
+  std::unique_ptr<TimeIntegrator> integrator_;
+  RunLayout layout_;
+  Eigen::VectorXd q_;  // physical shaft DOF (work)
+};
+
+}  // namespace rotorsim
