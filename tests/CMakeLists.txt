@@ -21,3 +21,14 @@ add_subdirectory(app)
 if(ROTORSIM_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# The video half (render/video, app/video): encoders, frame queue, render thread, options.
+# Debian's ffprobe/ffmpeg read the files back, independently of the code that wrote them.
+file(GLOB VIDEO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/video/*.cpp)
+find_program(FFPROBE_EXECUTABLE ffprobe REQUIRED)
+find_program(FFMPEG_EXECUTABLE ffmpeg REQUIRED)
+add_executable(video_tests ${VIDEO_TEST_SOURCES})
+target_link_libraries(video_tests PRIVATE rotorsim_video GTest::gtest_main)
+target_compile_definitions(video_tests PRIVATE ROTORSIM_FFPROBE="${FFPROBE_EXECUTABLE}"
+                                               ROTORSIM_FFMPEG="${FFMPEG_EXECUTABLE}")
+gtest_discover_tests(video_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

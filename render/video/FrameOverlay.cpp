@@ -1,0 +1,80 @@
+#include "render/video/FrameOverlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/Palette.h"
+#include "render/PlotKit.h"
+
+namespace rotorsim {
+
+namespace {
+
+constexpr float kTextPt = 9;      // FIGURES.md label size
+constexpr float kHeightPt = 22;   // the strip: one line of text with room above and below
+constexpr float kGapPt = 12;      // between items
+
+std::string fixed(const char* format, double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+}  // namespace
+
+float frameOverlayHeight(const FontSet& fonts) { return std::round(fonts.pixels(kHeightPt)); }
+
+double speedProgress(double speed, double startSpeed, double endSpeed) {
+  if (!(endSpeed > startSpeed)) return 0.0;
+  return std::clamp((speed - startSpeed) / (endSpeed - startSpeed), 0.0, 1.0);
+}
+
+void drawFrameOverlay(Scene& scene, const FontSet& fonts, PixelRect area, const FrameOverlayData& d) {
+  const float gap = scene.px(kGapPt), yc = 0.5f * (area.y0 + area.y1);
+  const float line = std::max(1.0f, scene.px(0.6f));
+  scene.canvas.fillRect(area.x0, area.y0, area.x1, area.y1, {245, 245, 245, 255});
+  scene.canvas.line({area.x0, area.y0 + 0.5f * line}, {area.x1, area.y0 + 0.5f * line}, line, {170, 170, 170, 255});
+  auto text = [&](float x, const std::string& s, float alignX = 0) {
+    scene.texts.push_back({x, yc, s, kTextPt, alignX, 0.5f});
+    return fonts.measure(s, kTextPt).width;
+  };
+
+  // Left: time and speed, fixed width (the widest value of the format reserves the space).
+  float x = area.x0 + gap;
+  x += text(x, "t = " + fixed("%7.4f s", d.time)) + gap;
+  x += text(x, "f = " + fixed("%7.1f Hz", d.rotorSpeed)) + 0.5f * gap;
+
+  // Right, from the right edge inwards: legend, F_min and model, ring speeds.
+  float right = area.x1 - gap;
+  const float swatch = scene.px(7), pad = scene.px(3);
+  for (auto it = d.models.rbegin(); it != d.models.rend(); ++it) {
+    right -= fonts.measure(*it, kTextPt).width;
+    text(right, *it);
+    right -= pad + swatch;
+    scene.canvas.fillRect(right, yc - 0.5f * swatch, right + swatch, yc + 0.5f * swatch, modelColor(*it));
+    right -= gap;
+  }
+  if (!d.timeAndSpeedOnly) {
+    right -= text(right, "F_min = " + fixed("%5.3f", d.minFraction), 1) + gap;
+    for (std::size_t k = d.ringSpeeds.size(); k-- > 0;) {
+      const std::string name = k < d.ringNames.size() ? d.ringNames[k] : "ring " + std::to_string(k);
+      right -= text(right, name + " " + fixed("%7.1f Hz", d.ringSpeeds[k]), 1) + gap;
+    }
+  }
+
+  // The progress bar fills what is left: start speed, bar, end speed.
+  const std::string start = fixed("%.0f Hz", d.startSpeed), end = fixed("%.0f Hz", d.endSpeed);
+  const float startW = fonts.measure(start, kTextPt).width, endW = fonts.measure(end, kTextPt).width;
+  const float barX0 = x + startW + pad, barX1 = right - endW - pad;
+  if (barX1 - barX0 < scene.px(30)) return;  // too narrow a frame for a bar
+  text(x, start);
+  text(right, end, 1);
+  const float half = scene.px(4);
+  const float fillX = barX0 + float(speedProgress(d.rotorSpeed, d.startSpeed, d.endSpeed)) * (barX1 - barX0);
+  scene.canvas.fillRect(barX0, yc - half, barX1, yc + half, kWhite);
+  if (fillX > barX0) scene.canvas.fillRect(barX0, yc - half, fillX, yc + half, okabeIto::blue);
+  scene.canvas.strokeRect(barX0, yc - half, barX1, yc + half, line, kGrey);
+}
+
+}  // namespace rotorsim

@@ -1,0 +1,104 @@
+#include "render/video/VideoFrame.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/DashboardFigure.h"
+#include "render/FieldFigure.h"
+#include "render/PlotFigures.h"
+#include "render/video/FrameOverlay.h"
+
+namespace rotorsim {
+
+namespace {
+
+constexpr VideoFigure kFigures[] = {VideoFigure::Dashboard, VideoFigure::Field, VideoFigure::Orbit};
+
+// The models the frame shows, in order of appearance: the film's, then the orbits'.
+std::vector<std::string> modelsShown(const DashboardData& d) {
+  std::vector<std::string> models;
+  auto add = [&](const std::string& m) {
+    if (!m.empty() && std::find(models.begin(), models.end(), m) == models.end()) models.push_back(m);
+  };
+  add(d.model);
+  for (const OrbitTrace& t : d.orbit.traces) add(t.model);
+  return models;
+}
+
+}  // namespace
+
+const char* videoFigureName(VideoFigure f) {
+  switch (f) {
+    case VideoFigure::Dashboard: return "dashboard";
+    case VideoFigure::Field: return "field";
+    case VideoFigure::Orbit: return "orbit";
+  }
+  return "?";
+}
+
+bool parseVideoFigure(const std::string& name, VideoFigure& out) {
+  for (VideoFigure f : kFigures)
+    if (name == videoFigureName(f)) {
+      out = f;
+      return true;
+    }
+  return false;
+}
+
+std::string videoFigureNames() {
+  std::string s;
+  for (VideoFigure f : kFigures) s += (s.empty() ? "" : ", ") + std::string(videoFigureName(f));
+  return s;
+}
+
+double videoFrameDpi(int height) { return 144.0 * height / 1080.0; }
+
+Scene buildVideoFrameScene(const FontSet& fonts, const DashboardData& d, const VideoFrameSpec& spec) {
+  const float W = float(spec.width), H = float(spec.height);
+  const float strip = frameOverlayHeight(fonts), figureH = H - strip;
+  Scene s;
+  if (spec.figure == VideoFigure::Dashboard) {
+    DashboardOptions o;
+    o.width = spec.width;
+    o.height = int(figureH);
+    o.dpi = fonts.dpi();
+    o.multisample = false;
+    // The dashboard is laid out in the upper part; its pixel coordinates (y down from the
+    // top) stay valid in the taller frame.
+    s = buildDashboardScene(fonts, d, o);
+  } else {
+    s.dpi = fonts.dpi();
+    s.samples = 1;
+    s.canvas.feather = s.underlay.feather = 1.0f;
+    s.width = spec.width;
+    s.height = int(figureH);
+    if (spec.figure == VideoFigure::Field) {
+      FieldFigureOptions fo;
+      fo.contourCount = 4;
+      drawFieldPanels(s, fonts, {0, 0, W, figureH}, d.filmSpec, d.film, fo);
+    } else {
+      drawOrbitPlot(s, fonts, {0, 0, W, figureH}, d.orbit);
+    }
+  }
+  s.width = spec.width;
+  s.height = spec.height;
+
+  FrameOverlayData o;
+  o.time = d.time;
+  o.rotorSpeed = d.rotorSpeed;
+  o.startSpeed = spec.startSpeed;
+  o.endSpeed = spec.endSpeed;
+  o.ringNames = d.ringNames;
+  o.ringSpeeds = d.ringSpeeds;
+  o.minFraction = d.minFraction;
+  o.models = modelsShown(d);
+  o.timeAndSpeedOnly = spec.figure == VideoFigure::Dashboard;
+  drawFrameOverlay(s, fonts, {0, figureH, W, H}, o);
+  return s;
+}
+
+void renderVideoFrame(Renderer& renderer, const DashboardData& data, const VideoFrameSpec& spec, Image& out) {
+  renderer.render(buildVideoFrameScene(renderer.fonts(videoFrameDpi(spec.height)), data, spec), out);
+}
+
+}  // namespace rotorsim
