@@ -1,9 +1,8 @@
 #include "app/video/VideoOptions.h"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 #include "core/InputError.h"
 #include "render/video/PngSequence.h"
@@ -18,7 +17,8 @@ std::string number(double v) {
   return b;
 }
 
-// The file's folder must exist and be writable now, not after an hour of simulation.
+// The file's folder must exist and take files now, not after an hour of simulation:
+// tried by creating the file (removed again if it was not there before).
 void checkCreatable(const std::string& option, const std::string& path) {
   namespace fs = std::filesystem;
   fs::path folder = fs::path(path).parent_path();
@@ -26,19 +26,22 @@ void checkCreatable(const std::string& option, const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(option + " " + path + ": is a folder, give a file name");
   if (!fs::is_directory(folder, ec)) throw InputError(option + " " + path + ": cannot create (no folder " + folder.string() + ")");
-  if (::access(folder.c_str(), W_OK) != 0)
+  const bool existed = fs::exists(path, ec);
+  if (!std::ofstream(path, std::ios::app))
     throw InputError(option + " " + path + ": cannot create (folder " + folder.string() + " is not writable)");
+  if (!existed) fs::remove(path, ec);
 }
 
-// A folder of frames: it may exist (it must then be writable) or its parent must be writable.
+// A folder of frames: made now (with its parents) and tried with a file.
 void checkFramesFolder(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::path probe = fs::path(path);
-  while (!probe.empty() && !fs::exists(probe, ec)) probe = probe.parent_path();
-  if (probe.empty()) probe = ".";
-  if (!fs::is_directory(probe, ec) || ::access(probe.c_str(), W_OK) != 0)
-    throw InputError("--frames " + path + ": cannot create (" + probe.string() + " is not a writable folder)");
+  fs::create_directories(path, ec);
+  const std::string probe = (fs::path(path) / ".rotorsim-write-test").string();
+  if (ec || !fs::is_directory(path) || !std::ofstream(probe))
+    throw InputError("--frames " + path + ": cannot create the folder or write into it" +
+                     (ec ? " (" + ec.message() + ")" : std::string()));
+  fs::remove(probe, ec);
 }
 
 }  // namespace
