@@ -61,7 +61,7 @@ void addVideoOptions(CLI::App& c, VideoOptions& o, bool withSizeAndFigure) {
     c.add_option("--figure", o.figure, "What the video shows: " + videoFigureNames() + " (default dashboard)");
   }
   c.add_option("--crf", o.crf, "x264 constant rate factor, 0 (lossless) .. 51 (default 18: about visually lossless)");
-  c.add_option("--preset", o.preset, "x264 preset, ultrafast .. veryslow: encoding speed against file size (default medium)");
+  c.add_option("--preset", o.preset, "x264 preset, ultrafast .. veryslow: encoding speed against file size (default veryfast)");
 }
 
 VideoSettings checkVideoOptions(const VideoOptions& o) {

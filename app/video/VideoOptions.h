@@ -24,7 +24,7 @@ struct VideoOptions {
   std::string size = "1920x1080";
   std::string figure = "dashboard";
   double crf = 18;
-  std::string preset = "medium";
+  std::string preset = "veryfast";
   bool wanted() const { return !video.empty() || !frames.empty(); }
 };
 

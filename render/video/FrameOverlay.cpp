@@ -43,7 +43,7 @@ void drawFrameOverlay(Scene& scene, const FontSet& fonts, PixelRect area, const 
   // Left: time and speed, fixed width (the widest value of the format reserves the space).
   float x = area.x0 + gap;
   x += text(x, "t = " + fixed("%7.4f s", d.time)) + gap;
-  x += text(x, "f = " + fixed("%7.1f Hz", d.rotorSpeed)) + 0.5f * gap;
+  x += text(x, "f = " + fixed("%7.1f Hz", d.rotorSpeed)) + 2 * gap;
 
   // Right, from the right edge inwards: legend, F_min and model, ring speeds.
   float right = area.x1 - gap;

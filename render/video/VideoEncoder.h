@@ -17,8 +17,14 @@ struct VideoEncoderOptions {
   // for 8-bit video, and thin plot lines and text suffer first at higher values.
   double crf = 18;
   // x264 preset: speed against size at the same quality (ultrafast ... veryslow).
-  std::string preset = "medium";
-  int threads = 0;  // x264 threads; 0 = its own choice from the core count
+  // veryfast: on 1080p dashboards (tests/bench/bench_video.cpp) it encodes in half the time
+  // of medium (16 vs 31 ms a frame) for a file 4 % larger and 48.1 instead of 49.3 dB PSNR;
+  // ultrafast would be 2.7 times the size.
+  std::string preset = "veryfast";
+  // x264 threads. 1: the encoder stays on the render thread, so the simulation keeps the
+  // other core (`run --video` on 2 cores); 0 = x264's own choice (1.5 per core), for
+  // `render --video` where nothing else runs.
+  int threads = 1;
 };
 
 // x264's preset names, fastest first.

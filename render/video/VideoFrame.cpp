@@ -14,14 +14,15 @@ namespace {
 
 constexpr VideoFigure kFigures[] = {VideoFigure::Dashboard, VideoFigure::Field, VideoFigure::Orbit};
 
-// The models the frame shows, in order of appearance: the film's, then the orbits'.
+// The models whose colours the frame shows: the run's, and the first orbit trace's (the
+// orbit plot colours only its first trace by model; the others get series colours).
 std::vector<std::string> modelsShown(const DashboardData& d) {
   std::vector<std::string> models;
-  auto add = [&](const std::string& m) {
-    if (!m.empty() && std::find(models.begin(), models.end(), m) == models.end()) models.push_back(m);
-  };
-  add(d.model);
-  for (const OrbitTrace& t : d.orbit.traces) add(t.model);
+  if (!d.model.empty()) models.push_back(d.model);
+  if (!d.orbit.traces.empty()) {
+    const std::string& m = d.orbit.traces.front().model;
+    if (!m.empty() && m != d.model) models.push_back(m);
+  }
   return models;
 }
 

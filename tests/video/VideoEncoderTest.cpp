@@ -65,7 +65,7 @@ class VideoEncoderTest : public ::testing::Test {
     scratch_ = new ScratchFolder("video-encoder");
     stills_ = new std::vector<Image>;
     Renderer renderer;
-    VideoEncoder encoder(scratch_->file("runup.mp4"));  // defaults: CRF 18, medium
+    VideoEncoder encoder(scratch_->file("runup.mp4"));  // defaults: CRF 18, veryfast, 1 thread
     encoder.begin(kWidth, kHeight, kFps);
     for (int k = 0; k < kFrames; ++k) {
       Image frame;
@@ -119,12 +119,14 @@ TEST_F(VideoEncoderTest, IndexIsAtTheFrontForStreaming) {
 
 TEST_F(VideoEncoderTest, CrfAndPresetReachX264) {
   // x264 writes its settings into the stream as an SEI text ("... crf=18.0 ...");
-  // the medium preset is the one with subme=7 and ref=3 (x264 --fullhelp).
+  // the veryfast preset is the one with subme=2, ref=1 and rc_lookahead=10 (x264 --fullhelp).
   std::ifstream in(video(), std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(bytes.find("crf=18.0"), std::string::npos);
-  EXPECT_NE(bytes.find("subme=7"), std::string::npos);
-  EXPECT_NE(bytes.find("ref=3"), std::string::npos);
+  EXPECT_NE(bytes.find(" subme=2 "), std::string::npos);
+  EXPECT_NE(bytes.find(" ref=1 "), std::string::npos);
+  EXPECT_NE(bytes.find(" rc_lookahead=10 "), std::string::npos);
+  EXPECT_NE(bytes.find(" threads=1 "), std::string::npos);
 }
 
 TEST_F(VideoEncoderTest, DecodedFramesChangeOverTime) {
@@ -153,7 +155,8 @@ TEST_F(VideoEncoderTest, DecodedFrameEqualsTheStillWithinTheCodecError) {
   const double floor420 = rootMeanSquareDifference(subsampled, still);
   // 2. x264's quantisation at CRF 18: at least 38 dB PSNR, i.e. rmse <= 255 * 10^(-38/20)
   //    = 3.2 levels (CRF 18 is the usual "visually lossless" setting; 38 dB is the low end
-  //    of what it gives on sharp-edged graphics, natural video gets 40-45 dB).
+  //    of what it gives on sharp-edged graphics at this small size, natural video gets
+  //    40-45 dB; at 1080p ffmpeg's psnr filter gives 48 dB for these frames).
   const double codecBudget = 255 * std::pow(10.0, -38.0 / 20.0);
   const double codec = rootMeanSquareDifference(decoded, subsampled);
   const double same = rootMeanSquareDifference(decoded, still);

@@ -41,7 +41,7 @@ TEST(VideoOptions, DefaultsAreThirtyFpsTwentySecondsFullHdDashboardCrf18) {
   EXPECT_EQ(s.placement.slowdown, 0);
   EXPECT_EQ(s.figure, VideoFigure::Dashboard);
   EXPECT_EQ(s.encoder.crf, 18);
-  EXPECT_EQ(s.encoder.preset, "medium");
+  EXPECT_EQ(s.encoder.preset, "veryfast");
   EXPECT_FALSE(parse({}).wanted());
 }
 
