@@ -17,9 +17,10 @@ struct VideoEncoderOptions {
   // for 8-bit video, and thin plot lines and text suffer first at higher values.
   double crf = 18;
   // x264 preset: speed against size at the same quality (ultrafast ... veryslow).
-  // veryfast: on 1080p dashboards (tests/bench/bench_video.cpp) it encodes in half the time
-  // of medium (16 vs 31 ms a frame) for a file 4 % larger and 48.1 instead of 49.3 dB PSNR;
-  // ultrafast would be 2.7 times the size.
+  // veryfast: on 1080p dashboards (tests/bench/bench_video.cpp, one thread) it encodes a
+  // frame in 14.6 ms of CPU against medium's 21.1 ms (render + encode: 35 against 52 ms a
+  // frame) for a file 4 % larger and 48.1 instead of 49.3 dB PSNR; ultrafast (7.4 ms)
+  // would make files 2.7 times the size.
   std::string preset = "veryfast";
   // x264 threads. 1: the encoder stays on the render thread, so the simulation keeps the
   // other core (`run --video` on 2 cores); 0 = x264's own choice (1.5 per core), for

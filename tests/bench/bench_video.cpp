@@ -4,6 +4,12 @@
 //   build/bin/bench_video --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Times are wall-clock (x264 works on threads of its own). The frames are 30 distinct
 // dashboards of the synthetic run-up, cycled, so the encoder sees motion, not a still.
+// Medians of 5 on the shared 2-core machine (load ~4), 2026-12-12, wall (CPU of this thread):
+//   render                 23.8 ms (5.7; llvmpipe rasterises on threads of its own)
+//   encode, 1 x264 thread: ultrafast 9.5 (7.4), veryfast 19.7 (14.6), faster 31.1 (21.1),
+//                          fast 31.9 (22.5), medium 21.3 (21.1); files 2.90 / 1.11 / 1.10 /
+//                          1.12 / 1.07 MB for 120 frames
+//   render + encode:       veryfast 34.8 ms, medium 51.9 ms
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
