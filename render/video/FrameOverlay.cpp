@@ -35,38 +35,57 @@ void drawFrameOverlay(Scene& scene, const FontSet& fonts, PixelRect area, const 
   const float line = std::max(1.0f, scene.px(0.6f));
   scene.canvas.fillRect(area.x0, area.y0, area.x1, area.y1, {245, 245, 245, 255});
   scene.canvas.line({area.x0, area.y0 + 0.5f * line}, {area.x1, area.y0 + 0.5f * line}, line, {170, 170, 170, 255});
+  auto width = [&](const std::string& s) { return fonts.measure(s, kTextPt).width; };
   auto text = [&](float x, const std::string& s, float alignX = 0) {
     scene.texts.push_back({x, yc, s, kTextPt, alignX, 0.5f});
-    return fonts.measure(s, kTextPt).width;
+    return width(s);
+  };
+  // "label number unit" with the number right-aligned in the room of `widest`: the item's
+  // width does not depend on the value, so nothing after it moves from frame to frame.
+  struct Item {
+    std::string label, number, widest, unit;
+  };
+  auto itemWidth = [&](const Item& i) { return width(i.label) + width(i.widest) + width(i.unit); };
+  auto drawItem = [&](float x, const Item& i) {
+    const float numberRight = x + width(i.label) + width(i.widest);
+    text(x, i.label);
+    text(numberRight, i.number, 1);
+    if (!i.unit.empty()) text(numberRight, i.unit);
+    return itemWidth(i);
   };
 
-  // Left: time and speed, fixed width (the widest value of the format reserves the space).
+  // Left: time and speed.
   float x = area.x0 + gap;
-  x += text(x, "t = " + fixed("%7.4f s", d.time)) + gap;
-  x += text(x, "f = " + fixed("%7.1f Hz", d.rotorSpeed)) + 2 * gap;
+  x += drawItem(x, {"t = ", fixed("%.4f", d.time), "00.0000", " s"}) + gap;
+  x += drawItem(x, {"f = ", fixed("%.1f", d.rotorSpeed), "0000.0", " Hz"}) + 2 * gap;
 
-  // Right, from the right edge inwards: legend, F_min and model, ring speeds.
+  // Right, from the right edge inwards: legend, F_min, ring speeds.
   float right = area.x1 - gap;
   const float swatch = scene.px(7), pad = scene.px(3);
   for (auto it = d.models.rbegin(); it != d.models.rend(); ++it) {
-    right -= fonts.measure(*it, kTextPt).width;
+    right -= width(*it);
     text(right, *it);
     right -= pad + swatch;
     scene.canvas.fillRect(right, yc - 0.5f * swatch, right + swatch, yc + 0.5f * swatch, modelColor(*it));
     right -= gap;
   }
   if (!d.timeAndSpeedOnly) {
-    right -= text(right, "F_min = " + fixed("%5.3f", d.minFraction), 1) + gap;
+    const Item fmin{"F_min = ", fixed("%.3f", d.minFraction), "0.000", ""};
+    right -= itemWidth(fmin);
+    drawItem(right, fmin);
+    right -= gap;
     for (std::size_t k = d.ringSpeeds.size(); k-- > 0;) {
       const std::string name = k < d.ringNames.size() ? d.ringNames[k] : "ring " + std::to_string(k);
-      right -= text(right, name + " " + fixed("%7.1f Hz", d.ringSpeeds[k]), 1) + gap;
+      const Item ring{name + " ", fixed("%.1f", d.ringSpeeds[k]), "0000.0", " Hz"};
+      right -= itemWidth(ring);
+      drawItem(right, ring);
+      right -= gap;
     }
   }
 
   // The progress bar fills what is left: start speed, bar, end speed.
   const std::string start = fixed("%.0f Hz", d.startSpeed), end = fixed("%.0f Hz", d.endSpeed);
-  const float startW = fonts.measure(start, kTextPt).width, endW = fonts.measure(end, kTextPt).width;
-  const float barX0 = x + startW + pad, barX1 = right - endW - pad;
+  const float barX0 = x + width(start) + pad, barX1 = right - width(end) - pad;
   if (barX1 - barX0 < scene.px(30)) return;  // too narrow a frame for a bar
   text(x, start);
   text(right, end, 1);
