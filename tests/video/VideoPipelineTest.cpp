@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "core/InputError.h"
@@ -123,6 +125,24 @@ TEST(VideoPipeline, AbortKeepsTheQueuedFramesAndLeavesAPlayableFile) {
   EXPECT_EQ(probe["codec_name"], "h264");
   EXPECT_EQ(probe["nb_read_frames"], std::to_string(kBeforeAbort));
   EXPECT_NEAR(std::stod(probe["duration"]), kBeforeAbort / 30.0, 1e-3);
+}
+
+TEST(VideoPipeline, TheVideoDoesNotDependOnHowFastTheRendererIs) {
+  // Frames are placed by simulated time and stamped by their index, never by the clock:
+  // the same snapshots through a fast and a slow (20 ms a frame) renderer give the same
+  // file, byte for byte (x264 on one thread is deterministic).
+  test::ScratchFolder scratch("video-speed");
+  auto encode = [&](const std::string& name, std::chrono::milliseconds delay) {
+    const std::string path = scratch.file(name);
+    VideoPipeline pipeline(std::make_unique<VideoEncoder>(path), smallOptions(2, delay));
+    for (int k = 0; k < 8; ++k) pipeline.push(snapshot(k, 8));
+    pipeline.finish();
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string fast = encode("fast.mp4", 0ms), slow = encode("slow.mp4", 20ms);
+  EXPECT_GT(fast.size(), 1000u);
+  EXPECT_TRUE(fast == slow) << fast.size() << " vs " << slow.size() << " bytes";
 }
 
 TEST(VideoPipeline, ARenderThreadFailureReachesTheProducer) {
