@@ -86,7 +86,9 @@ class VideoEncoderTest : public ::testing::Test {
 ScratchFolder* VideoEncoderTest::scratch_ = nullptr;
 std::vector<Image>* VideoEncoderTest::stills_ = nullptr;
 
-TEST_F(VideoEncoderTest, FfprobeReadsH264Yuv420pTaggedBt709) {
+// (The file's properties are checked in one test and the decoded pictures in another, so
+// the video is encoded twice, not once per property: ctest runs each test in a process.)
+TEST_F(VideoEncoderTest, FfprobeReadsH264Yuv420pBt709ThirtyFramesInOneSecond) {
   auto p = probeVideo(video());
   EXPECT_EQ(p["codec_name"], "h264");
   EXPECT_EQ(p["pix_fmt"], "yuv420p");
@@ -96,18 +98,12 @@ TEST_F(VideoEncoderTest, FfprobeReadsH264Yuv420pTaggedBt709) {
   EXPECT_EQ(p["color_range"], "tv");  // limited range, 16..235
   EXPECT_EQ(p["width"], std::to_string(kWidth));
   EXPECT_EQ(p["height"], std::to_string(kHeight));
-}
-
-TEST_F(VideoEncoderTest, FrameCountAndDurationFollowTheFrameRate) {
-  auto p = probeVideo(video());
   EXPECT_EQ(p["nb_read_frames"], std::to_string(kFrames));
   EXPECT_EQ(p["r_frame_rate"], "30/1");
   // Constant frame rate: 30 frames at 30 fps last 1 s (the container's time base is
   // 1/15360 s or finer, so the last frame's duration is exact to well below 1 ms).
   EXPECT_NEAR(std::stod(p["duration"]), double(kFrames) / kFps, 1e-3);
-}
 
-TEST_F(VideoEncoderTest, IndexIsAtTheFrontForStreaming) {
   // +faststart: the moov box (the index) comes before the mdat box (the frames).
   const auto boxes = topLevelBoxes(video());
   const auto moov = std::find(boxes.begin(), boxes.end(), "moov"), mdat = std::find(boxes.begin(), boxes.end(), "mdat");
@@ -115,9 +111,7 @@ TEST_F(VideoEncoderTest, IndexIsAtTheFrontForStreaming) {
   ASSERT_NE(mdat, boxes.end());
   EXPECT_LT(moov - boxes.begin(), mdat - boxes.begin());
   EXPECT_EQ(boxes.front(), "ftyp");
-}
 
-TEST_F(VideoEncoderTest, CrfAndPresetReachX264) {
   // x264 writes its settings into the stream as an SEI text ("... crf=18.0 ...");
   // the veryfast preset is the one with subme=2, ref=1 and rc_lookahead=10 (x264 --fullhelp).
   std::ifstream in(video(), std::ios::binary);
@@ -129,18 +123,17 @@ TEST_F(VideoEncoderTest, CrfAndPresetReachX264) {
   EXPECT_NE(bytes.find(" threads=1 "), std::string::npos);
 }
 
-TEST_F(VideoEncoderTest, DecodedFramesChangeOverTime) {
+TEST_F(VideoEncoderTest, DecodedFramesChangeOverTimeAndEqualTheirStills) {
   const Image first = decodeFrame(video(), 0, scratch_->file("first.png"));
   const Image last = decodeFrame(video(), kFrames - 1, scratch_->file("last.png"));
   const double change = rootMeanSquareDifference(first, last);
-  const double codec = rootMeanSquareDifference(last, stills_->back());
-  std::printf("rmse first vs last decoded frame %.2f, last decoded vs its still %.2f\n", change, codec);
+  const double lastError = rootMeanSquareDifference(last, stills_->back());
+  std::printf("rmse first vs last decoded frame %.2f, last decoded vs its still %.2f\n", change, lastError);
   // The synthetic run-up grows its orbits and waterfall and turns the film's minimum gap by
   // 90 degrees (SyntheticData.h): far more change than the codec's error.
-  EXPECT_GT(change, 5 * codec);
-}
+  EXPECT_GT(change, 5 * lastError);
 
-TEST_F(VideoEncoderTest, DecodedFrameEqualsTheStillWithinTheCodecError) {
+  // One decoded frame against the still PNG of its snapshot.
   const int k = kFrames / 2;
   const Image decoded = decodeFrame(video(), k, scratch_->file("middle.png"));
   ASSERT_EQ(decoded.width, kWidth);
