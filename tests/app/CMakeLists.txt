@@ -67,3 +67,14 @@ rotorsim_cli_test(compare.missing 2 "cannot open" compare ${G}/field.png /nonexi
 rotorsim_cli_test(compare.not_png 2 "not a PNG file" compare ${G}/field.png ${PROJECT_SOURCE_DIR}/CMakeLists.txt)
 rotorsim_cli_test(compare.bad_metric 2 "--metric = psnr" compare ${G}/field.png ${G}/field.png --metric psnr)
 rotorsim_cli_test(film.png 0 "wrote .*cli_film.png" film --grid 32x8 --png ${CMAKE_CURRENT_BINARY_DIR}/cli_film.png)
+
+# rotorsim run: the run-up (issue 5). Bad input is refused before anything is computed.
+set(RUN_CONFIGS ${CMAKE_CURRENT_SOURCE_DIR}/configs)
+rotorsim_cli_test(run.negative_duration 2 "--duration = -1: must be > 0 \\[s\\]" run --duration -1 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
+rotorsim_cli_test(run.unknown_model 2 "--model = gumbel: must be one of" run --model gumbel --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
+rotorsim_cli_test(run.unwritable_folder 2 "--out = /proc/rotorsim: cannot create or write" run --duration 0.001 --out /proc/rotorsim)
+rotorsim_cli_test(run.table_does_not_cover 2 "short_table.csv: .*3000" run ${RUN_CONFIGS}/short_table.toml --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
+rotorsim_cli_test(run.resume_nothing 2 "--resume .*: no run.h5" run --resume ${CMAKE_CURRENT_BINARY_DIR}/no_such_run)
+add_test(NAME cli.run.short_runup_determinism_resume_ctrl_c
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_checks.sh ${ROTORSIM} ${RUN_CONFIGS}/checkpoint_5ms.toml ${CMAKE_CURRENT_BINARY_DIR}/run_checks)
+set_tests_properties(cli.run.short_runup_determinism_resume_ctrl_c PROPERTIES TIMEOUT 300)

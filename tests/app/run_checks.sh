@@ -1,0 +1,33 @@
+#!/bin/sh
+# A short run-up through `rotorsim run` as a user runs it (issue 5's CI checks):
+#  1. 20 ms of the default run-up completes; summary.json says so; run.h5 is read back by
+#     `rotorsim render` (ring speed figure);
+#  2. the same input gives the same timeseries.csv, byte for byte (17 significant digits);
+#  3. a run stopped at 10 ms and continued with --resume to 20 ms equals the uninterrupted run;
+#  4. Ctrl-C (SIGINT) stops a run with exit code 130, status "interrupted" and a readable file.
+#   run_checks.sh ROTORSIM CONFIG_WITH_5MS_CHECKPOINTS WORKDIR
+set -e
+rs="$1"; cfg="$2"; w="$3"
+rm -rf "$w"; mkdir -p "$w"
+"$rs" run "$cfg" --duration 0.02 --out "$w/a" --quiet
+grep -q '"status": "complete"' "$w/a/summary.json" || { echo "run a not complete"; cat "$w/a/summary.json"; exit 1; }
+rows=$(wc -l < "$w/a/timeseries.csv")
+[ "$rows" -eq 202 ] || { echo "timeseries.csv has $rows lines, expected 1 header + 201 samples (10 kHz over 20 ms)"; exit 1; }
+"$rs" render --input "$w/a/run.h5" --figure ring-speed --out "$w/ring.png" > /dev/null
+[ -s "$w/ring.png" ] || { echo "render from run.h5 failed"; exit 1; }
+"$rs" run "$cfg" --duration 0.02 --out "$w/b" --quiet
+cmp "$w/a/timeseries.csv" "$w/b/timeseries.csv" || { echo "same input, different output"; exit 1; }
+"$rs" run "$cfg" --duration 0.012 --out "$w/c" --quiet
+"$rs" run "$cfg" --resume "$w/c" --duration 0.02 --quiet
+cmp "$w/a/timeseries.csv" "$w/c/timeseries.csv" || { echo "resumed run differs from the uninterrupted one"; exit 1; }
+"$rs" run "$cfg" --duration 2 --out "$w/d" --quiet &
+pid=$!
+sleep 6
+kill -INT $pid
+set +e
+wait $pid; code=$?
+set -e
+[ "$code" -eq 130 ] || { echo "Ctrl-C gave exit code $code, expected 130"; exit 1; }
+grep -q '"status": "interrupted' "$w/d/summary.json" || { echo "no interrupted status"; cat "$w/d/summary.json"; exit 1; }
+"$rs" render --input "$w/d/run.h5" --figure ring-speed --out "$w/ring_d.png" > /dev/null
+echo "run checks passed"
