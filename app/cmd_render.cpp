@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -23,7 +24,8 @@ namespace rotorsim::app {
 namespace {
 
 struct RenderOptions {
-  std::string figure, out, input, size, film, dof;
+  std::string figure, out, input, size, film, dof, bearing;
+  double revolutions = 5.0;
   double widthMm = NAN, heightMm = NAN, dpi = NAN, time = NAN, filmLength = NAN;
   bool logAmplitude = false, gauge = false;
 };
@@ -82,22 +84,31 @@ FilmExample fieldFromRun(const RunInput& in, const RenderOptions& o) {
   const int film = filmIndexInRun(in.run, in.path, o.film);
   const auto& times = in.run.snapshotTimes.at(film);
   if (times.empty()) throw InputError(in.path + ": film " + in.run.layout.filmNames[film] + " has no field snapshots");
-  // The run file does not store film geometry: the axial length comes from --film-length.
-  if (!(o.filmLength > 0 && o.filmLength < 1e4))
-    throw InputError("render: --film-length = " + number(o.filmLength) +
-                     ": the field from a run file needs the film's axial length, in (0, 1e4) [mm]");
-  std::size_t index = times.size() - 1;  // newest, unless --time picks the nearest
-  if (!std::isnan(o.time)) {
-    // A time outside the recorded snapshots is an error, not silently the nearest end.
-    const double slack = times.size() > 1 ? 0.5 * (times.back() - times.front()) / (times.size() - 1) : 0.0;
-    if (!(o.time >= times.front() - slack && o.time <= times.back() + slack))
-      throw InputError("render: --time = " + number(o.time) + ": outside the run's field snapshots, must be in [" +
-                       number(times.front()) + ", " + number(times.back()) + "] [s]");
-    index = 0;
-    for (std::size_t k = 1; k < times.size(); ++k)
-      if (std::abs(times[k] - o.time) < std::abs(times[index] - o.time)) index = k;
-  }
-  return filmFromSnapshot(in.run, in.path, film, readFieldSnapshot(in.path, film, index), o.filmLength * 1e-3);
+  const bool geometry = !in.run.layout.filmGeometry.empty();
+  // Files of format 1 store no film geometry: there the axial length comes from --film-length.
+  if (!std::isnan(o.filmLength) || !geometry)
+    if (!(o.filmLength > 0 && o.filmLength < 1e4))
+      throw InputError("render: --film-length = " + number(o.filmLength) +
+                       ": the field from a run file without film geometry needs the film's axial length, in (0, 1e4) [mm]");
+  // Newest, unless --time picks the nearest (outside the snapshots: an error, not the nearest end).
+  const std::size_t index = std::isnan(o.time) ? times.size() - 1 : snapshotAtTime(in.run, in.path, film, o.time);
+  const FieldSnapshot snap = readFieldSnapshot(in.path, film, index);
+  if (std::isnan(o.filmLength)) return filmFromSnapshot(in.run, in.path, film, snap);
+  FilmExample ex = filmFromSnapshot(in.run, in.path, film, snap, o.filmLength * 1e-3);
+  if (geometry) ex.spec.radius = in.run.layout.filmGeometry[film].radius, ex.spec.clearance = in.run.layout.filmGeometry[film].clearance;
+  return ex;
+}
+
+// --time, or the last sample.
+double timeOrEnd(const RunInput& in, const RenderOptions& o) {
+  if (in.run.series.samples == 0) throw InputError(in.path + ": no samples recorded");
+  return std::isnan(o.time) ? in.run.series.time.back() : o.time;
+}
+
+// --input DIR reads DIR/run.h5; --input FILE reads the file.
+std::string runFilePath(const std::string& input) {
+  std::error_code ec;
+  return std::filesystem::is_directory(input, ec) ? (std::filesystem::path(input) / "run.h5").string() : input;
 }
 
 int runRender(const RenderOptions& o) {
@@ -111,13 +122,9 @@ int runRender(const RenderOptions& o) {
   std::unique_ptr<RunInput> in;
   if (!o.input.empty()) {
     in = std::make_unique<RunInput>();
-    in->path = o.input;
-    in->run = readRunFile(o.input);  // InputError for missing / non-HDF5 / wrong layout
+    in->path = runFilePath(o.input);
+    in->run = readRunFile(in->path);  // InputError for missing / non-HDF5 / wrong layout
   }
-  auto notFromRun = [&](const std::string& why) {
-    throw InputError("render: --figure = " + o.figure + " with --input: " + why +
-                     " (without --input it draws synthetic data)");
-  };
 
   Renderer renderer;
   Figure fig;
@@ -132,25 +139,31 @@ int runRender(const RenderOptions& o) {
       fig = renderSurfaceFigure(renderer, film.spec, film.result, size);
     }
   } else if (o.figure == "orbit") {
-    if (in) notFromRun("orbits need the bearing layout (journal/ring dof pairs and clearances), not in run.h5 yet");
-    fig = renderOrbitFigure(renderer, whirlOrbits(), size);
+    if (!(o.revolutions > 0 && o.revolutions <= 1e6))
+      throw InputError("render: --revolutions = " + number(o.revolutions) + ": must be in (0, 1e6]");
+    fig = renderOrbitFigure(renderer, in ? orbitFromRun(in->run, in->path, o.bearing, timeOrEnd(*in, o), o.revolutions)
+                                         : whirlOrbits(), size);
   } else if (o.figure == "spectrogram" || o.figure == "waterfall") {
     SpectrumMap m = in ? spectrumFromRun(in->run, in->path, o.dof) : runUpSpectrum();
     m.logAmplitude = o.logAmplitude;
     fig = o.figure == "spectrogram" ? renderSpectrogramFigure(renderer, m, size)
                                     : renderWaterfallFigure(renderer, m, size);
   } else if (o.figure == "eccentricity") {
-    if (in) notFromRun("eccentricities need the bearing clearances, not in run.h5 yet");
-    fig = renderLinePlotFigure(renderer, eccentricityCurves(), size, "eccentricity");
+    fig = renderLinePlotFigure(renderer, in ? eccentricityFromRun(in->run, in->path) : eccentricityCurves(), size,
+                               "eccentricity");
   } else if (o.figure == "ring-speed") {
     fig = renderLinePlotFigure(renderer, in ? ringSpeedFromRun(in->run, in->path) : ringSpeedCurves(), size, "ring-speed");
   } else {  // dashboard
-    if (in) notFromRun("the dashboard needs orbits and film geometry, not in run.h5 yet");
     DashboardOptions d;
     d.width = size.width();
     d.height = size.height();
     d.dpi = size.dpi;
-    fig = renderDashboardFigure(renderer, dashboardExample(0.7), d);
+    DashboardRunOptions ro;
+    ro.film = o.film;
+    ro.sensorDof = o.dof;
+    ro.revolutions = o.revolutions;
+    fig = renderDashboardFigure(renderer, in ? dashboardFromRun(in->run, in->path, timeOrEnd(*in, o), ro)
+                                             : dashboardExample(0.7), d);
   }
   fig.metadata.text.push_back({"Source", in ? o.input : std::string("synthetic closed-form data")});
   writePng(o.out, fig.image, fig.metadata);
@@ -167,15 +180,21 @@ void registerRenderCommand(CLI::App& app, CommandAction& run) {
   c->add_option("--figure", o->figure, "Figure: " + allowedFigures())->required();
   c->add_option("--out", o->out, "Output PNG file")->required();
   c->add_option("--input", o->input,
-                "Recorded run (DIR/run.h5); without it the figure is drawn from synthetic closed-form data");
+                "Recorded run: DIR (reads DIR/run.h5) or the .h5 file; without it the figure is drawn from "
+                "synthetic closed-form data");
   c->add_option("--size", o->size, "Size in pixels WxH (overrides --width-mm/--height-mm) [px]");
   c->add_option("--width-mm", o->widthMm, "Print width [mm] (default 175, double column; 85 single)");
   c->add_option("--height-mm", o->heightMm, "Print height [mm] (default 110)");
   c->add_option("--dpi", o->dpi, "Resolution [dots per inch] (default 300; dashboard 144)");
-  c->add_option("--film", o->film, "Film to draw for field/surface from a run (default: the first)");
-  c->add_option("--time", o->time, "Snapshot time for field/surface from a run (nearest; default last) [s]");
-  c->add_option("--film-length", o->filmLength, "Axial film length for field/surface from a run [mm]");
-  c->add_option("--dof", o->dof, "Degree of freedom whose spectrum spectrogram/waterfall show (default: first)");
+  c->add_option("--film", o->film, "Film to draw for field/surface/dashboard from a run (default: the first)");
+  c->add_option("--time", o->time,
+                "Instant for field/surface (nearest snapshot), orbit and dashboard from a run (default: the end) [s]");
+  c->add_option("--film-length", o->filmLength,
+                "Axial film length for field/surface from a run file without film geometry (format 1) [mm]");
+  c->add_option("--bearing", o->bearing, "Bearing whose orbits `orbit` draws from a run (default: the first)");
+  c->add_option("--revolutions", o->revolutions, "Orbit trace length for orbit/dashboard from a run [rotor revolutions] (default 5)");
+  c->add_option("--dof", o->dof,
+                "Degree of freedom whose spectrum spectrogram/waterfall/dashboard show (default: first; dashboard S2.x)");
   c->add_flag("--log-amplitude", o->logAmplitude, "Spectrogram/waterfall: log10 of the amplitude");
   c->add_flag("--gauge", o->gauge, "Field: gauge pressure p - p_amb on a diverging colour map");
   c->callback([o, &run] { run = [o] { return runRender(*o); }; });

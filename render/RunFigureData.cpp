@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "core/InputError.h"
+#include "core/post/RunUpAnalysis.h"
+#include "core/post/RunUpChannels.h"
 #include "core/post/Waterfall.h"
+#include "render/PlotFigures.h"
 
 namespace rotorsim {
 
@@ -35,14 +39,21 @@ SpectrumMap spectrumFromRun(const RunData& run, const std::string& path, const s
   if (run.layout.dofNames.empty() || run.series.samples == 0)
     throw InputError(path + ": no degrees of freedom recorded");
   const std::string name = dofName.empty() ? run.layout.dofNames.front() : dofName;
-  const std::vector<double> signal = dofColumn(run, name);  // InputError listing the names
-  Waterfall w;
+  return spectrumMapOf(waterfallFromRun(run, path, name), name);
+}
+
+Waterfall waterfallFromRun(const RunData& run, const std::string& path, const std::string& dofName) {
+  const std::vector<double> signal = dofColumn(run, dofName);  // InputError listing the names
   try {
-    w = computeWaterfall(signal, run.series.rotorSpeed, run.layout.sampleRate);
+    return computeWaterfall(signal, run.series.rotorSpeed, run.layout.sampleRate);
   } catch (const std::invalid_argument& e) {
     throw InputError(path + ": " + e.what());
   }
+}
+
+SpectrumMap spectrumMapOf(const Waterfall& w, const std::string& name) {
   SpectrumMap m;
+  if (w.slices() == 0 || w.bins() < 2) throw InputError("spectrum of " + name + ": run too short for one window");
   m.speed = w.sliceSpeed;
   m.frequency = w.frequency;
   m.amplitude = w.amplitude;
@@ -81,7 +92,220 @@ FilmExample filmFromSnapshot(const RunData& run, const std::string& path, int fi
   ex.result.cellsAxial = snap.cellsAxial;
   ex.result.pressure = snap.pressure;
   ex.result.fraction = snap.fraction;
+  if (snap.gap.size() == n) {
+    ex.result.gap = snap.gap;
+    ex.result.minGap = *std::min_element(snap.gap.begin(), snap.gap.end());
+  }
+  ex.result.maxPressure = *std::max_element(snap.pressure.begin(), snap.pressure.end());
+  ex.result.minFraction = *std::min_element(snap.fraction.begin(), snap.fraction.end());
   return ex;
+}
+
+}  // namespace rotorsim
+
+namespace rotorsim {
+
+const RunFilmGeometry& filmGeometryOf(const RunData& run, const std::string& path, int film) {
+  const auto& g = run.layout.filmGeometry;
+  if (g.empty())
+    throw InputError(path + ": the run file has no film geometry (written before format 2); this figure needs it");
+  if (film < 0 || std::size_t(film) >= g.size())
+    throw InputError(path + ": no film #" + std::to_string(film) + " (the file has " + std::to_string(g.size()) + ")");
+  return g[std::size_t(film)];
+}
+
+std::vector<double> filmClearance(const RunData& run, const std::string& path, int film) {
+  const RunFilmGeometry& geo = filmGeometryOf(run, path, film);
+  const RunTimeseries& t = run.series;
+  const std::size_t nf = run.layout.filmNames.size();
+  if (!t.clearance.empty()) return columnOf(t.clearance, t.samples, nf, std::size_t(film));
+  return std::vector<double>(t.samples, geo.clearance);
+}
+
+std::size_t sampleAtTime(const RunData& run, const std::string& path, double time) {
+  const auto& t = run.series.time;
+  if (t.empty()) throw InputError(path + ": no samples recorded");
+  if (!(time >= t.front() && time <= t.back()))
+    throw InputError("--time = " + std::to_string(time) + ": outside the run's samples, must be in [" +
+                     std::to_string(t.front()) + ", " + std::to_string(t.back()) + "] [s]");
+  const std::size_t k = std::size_t(std::lower_bound(t.begin(), t.end(), time) - t.begin());
+  if (k > 0 && (k == t.size() || time - t[k - 1] <= t[k] - time)) return k - 1;
+  return k;
+}
+
+std::size_t snapshotAtTime(const RunData& run, const std::string& path, int film, double time) {
+  const auto& times = run.snapshotTimes.at(std::size_t(film));
+  if (times.empty()) throw InputError(path + ": film " + run.layout.filmNames[film] + " has no field snapshots");
+  const double slack = times.size() > 1 ? 0.5 * (times.back() - times.front()) / double(times.size() - 1) : 0.0;
+  if (!(time >= times.front() - slack && time <= times.back() + slack))
+    throw InputError("--time = " + std::to_string(time) + ": outside film " + run.layout.filmNames[film] +
+                     "'s field snapshots, must be in [" + std::to_string(times.front()) + ", " +
+                     std::to_string(times.back()) + "] [s]");
+  std::size_t index = 0;
+  for (std::size_t k = 1; k < times.size(); ++k)
+    if (std::abs(times[k] - time) < std::abs(times[index] - time)) index = k;
+  return index;
+}
+
+FilmExample filmFromSnapshot(const RunData& run, const std::string& path, int film, const FieldSnapshot& snap) {
+  const RunFilmGeometry& geo = filmGeometryOf(run, path, film);
+  FilmExample ex = filmFromSnapshot(run, path, film, snap, geo.length);
+  ex.spec.radius = geo.radius;
+  ex.spec.clearance = geo.clearance;
+  return ex;
+}
+
+namespace {
+
+// The films of one bearing station: inner (outer body a ring) and outer (the housing).
+struct StationFilms {
+  std::string name;
+  int inner = -1, outer = -1;
+};
+
+std::vector<StationFilms> stations(const RunData& run, const std::string& path) {
+  std::vector<StationFilms> out;
+  const auto& g = run.layout.filmGeometry;
+  if (g.empty()) filmGeometryOf(run, path, 0);  // throws the "no film geometry" error
+  for (std::size_t f = 0; f < g.size(); ++f) {
+    auto it = std::find_if(out.begin(), out.end(), [&](const StationFilms& s) { return s.name == g[f].bearing; });
+    if (it == out.end()) it = out.insert(out.end(), StationFilms{g[f].bearing});
+    (g[f].outerX.empty() ? it->outer : it->inner) = int(f);
+  }
+  return out;
+}
+
+std::vector<double> dofOrZero(const RunData& run, const std::string& name) {
+  return name.empty() ? std::vector<double>(run.series.samples, 0.0) : dofColumn(run, name);
+}
+
+}  // namespace
+
+OrbitData orbitFromRun(const RunData& run, const std::string& path, const std::string& bearing, double time,
+                       double revolutions) {
+  const auto all = stations(run, path);
+  auto st = all.begin();
+  if (!bearing.empty()) {
+    st = std::find_if(all.begin(), all.end(), [&](const StationFilms& s) { return s.name == bearing; });
+    if (st == all.end()) {
+      std::string names;
+      for (const auto& s : all) names += (names.empty() ? "" : ", ") + s.name;
+      throw InputError("--bearing = " + bearing + ": not in " + path + " (bearings: " + names + ")");
+    }
+  }
+  if (!(revolutions > 0)) throw std::invalid_argument("orbitFromRun: revolutions must be > 0");
+  const std::size_t end = sampleAtTime(run, path, time);
+  // Back from `end` until the rotor has turned `revolutions` times (integral of f dt).
+  const RunTimeseries& t = run.series;
+  std::size_t begin = end;
+  double turns = 0;
+  while (begin > 0 && turns < revolutions) {
+    turns += 0.5 * (t.rotorSpeed[begin] + t.rotorSpeed[begin - 1]) * (t.time[begin] - t.time[begin - 1]);
+    --begin;
+  }
+  OrbitData d;
+  char title[96];
+  std::snprintf(title, sizeof title, "Orbits at %s, last %g revolutions to t = %.4g s", st->name.c_str(), revolutions,
+                t.time[end]);
+  d.title = title;
+  for (int film : {st->inner, st->outer}) {
+    if (film < 0) continue;
+    const RunFilmGeometry& geo = run.layout.filmGeometry[std::size_t(film)];
+    const auto ix = dofColumn(run, geo.innerX), iy = dofColumn(run, geo.innerY);
+    const auto ox = dofOrZero(run, geo.outerX), oy = dofOrZero(run, geo.outerY);
+    const auto c = filmClearance(run, path, film);
+    OrbitTrace tr{st->name + (geo.outerX.empty() ? " ring in housing" : " journal in ring"), run.meta.model, {}, {}};
+    for (std::size_t k = begin; k <= end; ++k) {
+      tr.x.push_back((ix[k] - ox[k]) / c[k]);
+      tr.y.push_back((iy[k] - oy[k]) / c[k]);
+    }
+    d.traces.push_back(std::move(tr));
+  }
+  return d;
+}
+
+LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, double binWidth) {
+  const auto bearings = bearingsFromLayout(run.layout, path);
+  if (bearings.empty()) filmGeometryOf(run, path, 0);
+  RunUpAnalysisParams p;
+  p.speedBinWidth = binWidth;
+  const RunUpAnalysis a = analyzeRunUp(run, {}, bearings, p);
+  LinePlotData d;
+  d.title = "Normalised eccentricities (Eq. 17), max per " + std::to_string(int(std::lround(binWidth))) + " Hz, " +
+            run.meta.model;
+  d.xLabel = "Rotor speed f [Hz]";
+  d.yLabel = "Eccentricity \u03b5 [\u2212]";
+  d.yMin = 0;
+  d.yMax = 1;
+  for (std::size_t b = 0; b < a.bearings.size(); ++b) {
+    const BearingAnalysis& ba = a.bearings[b];
+    const std::string model = b == 0 ? run.meta.model : "";
+    auto centres = [](const SpeedBins& s) {
+      std::vector<double> x(s.from.size());
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.5 * (s.from[i] + s.to[i]);
+      return x;
+    };
+    d.series.push_back({ba.name + " \u03b5_S (journal in ring)", model, centres(ba.shaftEccentricity),
+                        ba.shaftEccentricity.max, false});
+    d.series.push_back({ba.name + " \u03b5_FRB (ring in housing)", model, centres(ba.ringEccentricity),
+                        ba.ringEccentricity.max, true});
+  }
+  // Eccentricities above 1 mean contact (roughness overlap): open the axis to show them.
+  double top = 1;
+  for (const auto& s : d.series)
+    for (double v : s.y) top = std::max(top, v);
+  d.yMax = top > 1 ? std::ceil(top * 10) / 10 : 1.0;
+  return d;
+}
+
+DashboardData dashboardFromRun(const RunData& run, const std::string& path, double time,
+                               const DashboardRunOptions& o) {
+  DashboardData d;
+  const int film = filmIndexInRun(run, path, o.film);
+  const std::size_t k = sampleAtTime(run, path, time);
+  const std::size_t snap = snapshotAtTime(run, path, film, time);
+  const FieldSnapshot fs = readFieldSnapshot(path, film, snap);
+  const FilmExample ex = run.layout.filmGeometry.empty() ? filmFromSnapshot(run, path, film, fs, 1.0)
+                                                         : filmFromSnapshot(run, path, film, fs);
+  if (run.layout.filmGeometry.empty()) filmGeometryOf(run, path, film);  // the dashboard needs orbits: geometry
+  d.filmSpec = ex.spec;
+  d.film = ex.result;
+  d.orbit = orbitFromRun(run, path, run.layout.filmGeometry[std::size_t(film)].bearing, time, o.revolutions);
+  d.orbit.title = run.layout.filmGeometry[std::size_t(film)].bearing + " orbits / clearance";
+  std::string dof = o.sensorDof;
+  if (dof.empty()) {
+    const auto& names = run.layout.dofNames;
+    dof = std::find(names.begin(), names.end(), "S2.x") != names.end() ? "S2.x" : names.front();
+  }
+  Waterfall local;
+  const Waterfall& full = o.fullWaterfall ? *o.fullWaterfall : (local = waterfallFromRun(run, path, dof));
+  d.waterfall = spectrumMapOf(full, dof);
+  d.waterfall.speedMin = full.sliceSpeed.front();
+  d.waterfall.speedMax = full.sliceSpeed.back();
+  d.waterfall.amplitudeMax = *std::max_element(full.amplitude.begin(), full.amplitude.end());
+  // Slices whose window has ended by `time` (the video shows what is known at that instant);
+  // at least one so the panel is never empty.
+  const double halfWindow = full.window.duration / 2;
+  std::size_t slices = 0;
+  while (slices < full.slices() && full.sliceTime[slices] + halfWindow <= time + 1e-12) ++slices;
+  slices = std::max<std::size_t>(slices, 1);
+  d.waterfall.speed.resize(slices);
+  d.waterfall.amplitude.resize(slices * full.bins());
+  const RunTimeseries& t = run.series;
+  d.time = t.time[k];
+  d.rotorSpeed = t.rotorSpeed[k];
+  d.ringNames = run.layout.ringNames;
+  const std::size_t nr = run.layout.ringNames.size(), nf = run.layout.filmNames.size();
+  for (std::size_t r = 0; r < nr; ++r) d.ringSpeeds.push_back(t.ringSpeed[k * nr + r]);
+  d.minFraction = 1;
+  d.minGap = std::numeric_limits<double>::infinity();
+  for (std::size_t f = 0; f < nf; ++f) {
+    d.minFraction = std::min(d.minFraction, t.minFraction[k * nf + f]);
+    d.minGap = std::min(d.minGap, t.minGap[k * nf + f]);
+  }
+  if (nf == 0) d.minGap = 0;
+  d.model = run.meta.model;
+  return d;
 }
 
 }  // namespace rotorsim

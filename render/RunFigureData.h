@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/io/RunFile.h"
+#include "core/post/Waterfall.h"
 #include "render/FigureData.h"
 #include "render/SyntheticData.h"
 
@@ -15,11 +16,54 @@ LinePlotData ringSpeedFromRun(const RunData& run, const std::string& path);
 // Waterfall (core/post computeWaterfall: Hann STFT) of one degree of freedom over the
 // run-up; dofName empty = the first dof. Frequencies shown up to 1.25 x the top speed.
 SpectrumMap spectrumFromRun(const RunData& run, const std::string& path, const std::string& dofName);
+// The same as core/post data (slice times, window), and its conversion for the figures.
+Waterfall waterfallFromRun(const RunData& run, const std::string& path, const std::string& dofName);
+SpectrumMap spectrumMapOf(const Waterfall& waterfall, const std::string& dofName);
 
-// A recorded field snapshot as a film to draw. The run file stores no film geometry, so
-// the axial length is given [m]; the gap is not recorded (no minimum-gap line).
+// A recorded field snapshot as a film to draw, axial length given [m] (for run files
+// without film geometry); the snapshot's gap, when recorded, gives the minimum-gap line.
 FilmExample filmFromSnapshot(const RunData& run, const std::string& path, int film, const FieldSnapshot& snapshot,
                              double length);
+// The same with R, L and c from the run's film geometry; InputError if it has none.
+FilmExample filmFromSnapshot(const RunData& run, const std::string& path, int film, const FieldSnapshot& snapshot);
+
+// The film's geometry; InputError ("no film geometry", format-1 file) if absent.
+const RunFilmGeometry& filmGeometryOf(const RunData& run, const std::string& path, int film);
+
+// Operating radial clearance of a film per sample [m]: clearance_m where recorded, else the
+// nominal one of the geometry.
+std::vector<double> filmClearance(const RunData& run, const std::string& path, int film);
+
+// Index of the sample nearest `time` (InputError outside [first, last] sample time).
+std::size_t sampleAtTime(const RunData& run, const std::string& path, double time);
+// Index of film's snapshot nearest `time` (InputError if it has none, or time lies outside
+// the snapshots by more than half their spacing).
+std::size_t snapshotAtTime(const RunData& run, const std::string& path, int film, double time);
+
+// Orbits of one bearing (empty: the first): journal in ring (inner film) and ring in housing
+// (outer film), each centre difference over that film's operating clearance, over the
+// `revolutions` rotor revolutions up to `time` [s].
+OrbitData orbitFromRun(const RunData& run, const std::string& path, const std::string& bearing, double time,
+                       double revolutions = 5.0);
+
+// Eq. 17 over rotor speed (core/post: maximum per 10 Hz bin): eps_S solid, eps_FRB dashed,
+// per bearing; the first bearing in the model's colour.
+LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, double binWidth = 10.0);
+
+// A frame of the run-up video at `time` [s], from the run alone.
+struct DashboardRunOptions {
+  std::string film;           // film whose fields are shown (empty: the first)
+  std::string sensorDof;      // waterfall signal (empty: "S2.x" if recorded, else the first dof)
+  double revolutions = 5.0;   // orbit trace length [rotor revolutions]
+  // The waterfall of the whole run (spectrumFromRun of sensorDof), to reuse across video
+  // frames; null = computed here.
+  const Waterfall* fullWaterfall = nullptr;
+};
+// Film fields at the snapshot nearest `time` (with h when recorded), the orbits of that
+// film's bearing, the waterfall slices whose window ends by `time` on the whole run's axes,
+// rotor and ring speeds, and F_min, h_min over all films at the sample nearest `time`.
+DashboardData dashboardFromRun(const RunData& run, const std::string& path, double time,
+                               const DashboardRunOptions& options = {});
 
 // Index of the film called `name` (empty = 0); InputError listing the run's films.
 int filmIndexInRun(const RunData& run, const std::string& path, const std::string& name);

@@ -50,7 +50,15 @@ RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<AnalysisSensor>
   for (const AnalysisBearing& spec : bearings) {
     BearingAnalysis b;
     b.name = spec.name;
-    const std::vector<double> ci{spec.innerClearance}, ca{spec.outerClearance};
+    // Eq. 17 with the operating clearance where the run recorded it (thermal, MODEL.md §4).
+    const std::size_t nf = run.layout.filmNames.size();
+    auto clearance = [&](int film, double nominal) {
+      if (film >= 0 && static_cast<std::size_t>(film) < nf && !ts.clearance.empty())
+        return columnOf(ts.clearance, ts.samples, nf, static_cast<std::size_t>(film));
+      return std::vector<double>{nominal};
+    };
+    const std::vector<double> ci = clearance(spec.innerFilm, spec.innerClearance);
+    const std::vector<double> ca = clearance(spec.outerFilm, spec.outerClearance);
     const auto e = normalisedEccentricity(dofColumn(run, spec.shaftX), dofColumn(run, spec.shaftY),
                                           dofColumn(run, spec.ringX), dofColumn(run, spec.ringY), ci, ca);
     b.shaftEccentricity = binOverSpeed(ts.rotorSpeed, e.shaft, p.speedBinWidth);

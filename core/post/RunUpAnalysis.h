@@ -34,6 +34,9 @@ struct AnalysisBearing {
   std::string shaftX, shaftY, ringX, ringY;  // dof names [m]
   int ring = 0;                              // index into the run's rings
   double innerClearance = 8.5e-6, outerClearance = 30e-6;  // c_i, c_a [m] (Table 3)
+  // Films whose recorded operating clearance (clearance_m, per sample) replaces c_i, c_a;
+  // -1, or a run without clearance_m: the constant values above.
+  int innerFilm = -1, outerFilm = -1;
 };
 
 struct RunUpAnalysisParams {

@@ -67,3 +67,29 @@ rotorsim_cli_test(compare.missing 2 "cannot open" compare ${G}/field.png /nonexi
 rotorsim_cli_test(compare.not_png 2 "not a PNG file" compare ${G}/field.png ${PROJECT_SOURCE_DIR}/CMakeLists.txt)
 rotorsim_cli_test(compare.bad_metric 2 "--metric = psnr" compare ${G}/field.png ${G}/field.png --metric psnr)
 rotorsim_cli_test(film.png 0 "wrote .*cli_film.png" film --grid 32x8 --png ${CMAKE_CURRENT_BINARY_DIR}/cli_film.png)
+
+# Synthetic run-ups (tests/support/SyntheticRunFile.h) for analyze / render --input / the
+# study report: the paper's Half-Sommerfeld and two-phase branch ranges (Table 5) planted.
+add_executable(make_synthetic_run make_synthetic_run.cpp)
+target_link_libraries(make_synthetic_run PRIVATE rotorsim_core)
+target_include_directories(make_synthetic_run PRIVATE ${PROJECT_SOURCE_DIR})
+set(SYN ${CMAKE_CURRENT_BINARY_DIR}/synthetic)
+add_test(NAME cli.synthetic_runs COMMAND sh -c
+  "$<TARGET_FILE:make_synthetic_run> ${SYN}/hs half-sommerfeld 658 1038 1329 2368 && $<TARGET_FILE:make_synthetic_run> ${SYN}/tp two-phase 670 1070 1303 2511")
+set_tests_properties(cli.synthetic_runs PROPERTIES FIXTURES_SETUP synthetic_runs TIMEOUT 120)
+function(rotorsim_synthetic_test name code pattern)
+  rotorsim_cli_test(${name} ${code} "${pattern}" ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED synthetic_runs)
+endfunction()
+rotorsim_synthetic_test(render.orbit_from_run 0 "wrote .*cli_orbit_run.png: orbit"
+  render --figure orbit --input ${SYN}/hs --bearing B2 --time 2.0 --size 600x600 --dpi 100 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_orbit_run.png)
+rotorsim_synthetic_test(render.eccentricity_from_run 0 "wrote .*cli_ecc_run.png: eccentricity"
+  render --figure eccentricity --input ${SYN}/hs --size 800x500 --dpi 100 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_ecc_run.png)
+rotorsim_synthetic_test(render.dashboard_from_run 0 "wrote .*cli_dash_run.png: dashboard"
+  render --figure dashboard --input ${SYN}/tp --time 3.9 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dash_run.png)
+rotorsim_synthetic_test(render.field_from_run 0 "wrote .*cli_field_run.png: field"
+  render --figure field --input ${SYN}/tp/run.h5 --film B1.outer --time 3.9 --size 800x500 --dpi 100 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_field_run.png)
+rotorsim_synthetic_test(render.time_after_run 2 "--time = 9.*outside"
+  render --figure orbit --input ${SYN}/hs --time 9 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+rotorsim_synthetic_test(render.unknown_bearing 2 "--bearing = B9: not in"
+  render --figure orbit --input ${SYN}/hs --bearing B9 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)

@@ -10,6 +10,7 @@
 #include "render/FieldFigure.h"
 #include "render/PlotFigures.h"
 #include "render/RunFigureData.h"
+#include "tests/support/SyntheticRunFile.h"
 
 namespace rotorsim {
 namespace {
@@ -96,6 +97,101 @@ TEST(RunFigureData, FieldSnapshotDrawsAsAFilm) {
   o.size.dpi = 72;
   const Figure f = renderFieldFigure(r, ex.spec, ex.result, o);
   EXPECT_EQ(f.image.width, 300);
+}
+
+// The synthetic run-up of tests/support/SyntheticRunFile.h (written once for these tests).
+const std::string& syntheticRun() {
+  static const std::string path = [] {
+    const std::string p = ::testing::TempDir() + "render_synthetic_run.h5";
+    testing::SyntheticRunSpec spec;
+    spec.fieldInterval = 0.25;
+    testing::writeSyntheticRun(p, spec);
+    return p;
+  }();
+  return path;
+}
+
+TEST(RunFigureData, OrbitsAreTheCentreDifferencesOverTheOperatingClearance) {
+  const std::string& path = syntheticRun();
+  const RunData run = readRunFile(path);
+  // t = 0.5 s: f = 600 Hz, below the first branch; the planted orbits are circles of
+  // eps_S = 0.3 (journal in ring over c_i(t)) and eps_FRB = 0.2 (ring over c_a(t)).
+  const OrbitData d = orbitFromRun(run, path, "B2", 0.5, 5.0);
+  ASSERT_EQ(d.traces.size(), 2u);
+  EXPECT_EQ(d.traces[0].name, "B2 journal in ring");
+  EXPECT_EQ(d.traces[1].name, "B2 ring in housing");
+  // 5 revolutions at ~600 Hz sampled at 10 kHz: 5 * 10000 / 600 = 83 samples (+1).
+  EXPECT_NEAR(double(d.traces[0].x.size()), 5 * 10000 / 600.0 + 1, 2.0);
+  for (std::size_t k = 0; k < d.traces[0].x.size(); ++k) {
+    EXPECT_NEAR(std::hypot(d.traces[0].x[k], d.traces[0].y[k]), 0.3, 1e-12);
+    EXPECT_NEAR(std::hypot(d.traces[1].x[k], d.traces[1].y[k]), 0.2, 1e-12);
+  }
+  EXPECT_THROW(orbitFromRun(run, path, "B7", 0.5), InputError);
+  EXPECT_THROW(orbitFromRun(run, path, "B1", 9.0), InputError);  // after the run's end
+}
+
+TEST(RunFigureData, EccentricitiesOverSpeedAreEquation17) {
+  const std::string& path = syntheticRun();
+  const RunData run = readRunFile(path);
+  const LinePlotData d = eccentricityFromRun(run, path);
+  ASSERT_EQ(d.series.size(), 4u);  // eps_S, eps_FRB for B1 and B2
+  const Series& epsS = d.series[0];
+  const Series& epsR = d.series[1];
+  EXPECT_TRUE(epsR.dashed);
+  for (std::size_t b = 0; b < epsS.x.size(); ++b) {
+    const double f = epsS.x[b];
+    // Planted: 0.3 outside, 0.7 inside the second branch (1329-2368 Hz), relative to c_i(t);
+    // with the nominal c_i the value would drift by up to 2 % (checked to 1e-9 here).
+    if (f < 1320 || f > 2380) {
+      EXPECT_NEAR(epsS.y[b], 0.3, 1e-9) << f;
+    } else if (f > 1340 && f < 2360) {
+      EXPECT_NEAR(epsS.y[b], 0.7, 1e-9) << f;
+    }
+  }
+  for (std::size_t b = 0; b < epsR.x.size(); ++b)
+    if (epsR.x[b] < 650) {
+      EXPECT_NEAR(epsR.y[b], 0.2, 1e-9) << epsR.x[b];
+    }
+}
+
+TEST(RunFigureData, SnapshotWithGeometryAndGapAndTheDashboard) {
+  const std::string& path = syntheticRun();
+  const RunData run = readRunFile(path);
+  const FieldSnapshot snap = readFieldSnapshot(path, 1, 4);  // B1.outer at t = 1 s
+  const FilmExample ex = filmFromSnapshot(run, path, 1, snap);
+  EXPECT_EQ(ex.spec.radius, 6.465e-3);
+  EXPECT_EQ(ex.spec.length, 8e-3);
+  ASSERT_EQ(ex.result.gap.size(), 64u);
+  // h = c (1 + 0.2 cos phi) with c = c_a(1 s) = 30 um (1 - 0.01/5): the smallest cell
+  // centre sits 11.25 deg from phi = 180 deg.
+  const double ca = 30e-6 * (1 - 0.01 / 5);
+  EXPECT_NEAR(ex.result.minGap, ca * (1 - 0.2 * std::cos(11.25 * M_PI / 180)), 1e-15);
+
+  const DashboardData d = dashboardFromRun(run, path, 2.5);
+  EXPECT_EQ(d.filmSpec.radius, 3.75e-3);  // B1.inner
+  EXPECT_NEAR(d.rotorSpeed, 333 + 2667 * 2.5 / 5, 1e-9);
+  ASSERT_EQ(d.ringSpeeds.size(), 2u);
+  EXPECT_NEAR(d.ringSpeeds[1], 0.3 * d.rotorSpeed, 1e-9);
+  EXPECT_EQ(d.orbit.traces.size(), 2u);
+  // The waterfall so far: slices whose window has ended by 2.5 s, on the whole run's axes.
+  const Waterfall full = waterfallFromRun(run, path, "S2.x");
+  std::size_t known = 0;
+  for (double t : full.sliceTime) known += t + full.window.duration / 2 <= 2.5;
+  EXPECT_EQ(d.waterfall.speed.size(), known);
+  EXPECT_GT(known, 10u);
+  EXPECT_LT(known, full.slices());
+  EXPECT_EQ(d.waterfall.speedMax, full.sliceSpeed.back());
+  // F_min over the films at f = 1666.5 Hz, far from the 2415 Hz dip: 1 to 1e-12.
+  EXPECT_NEAR(d.minFraction, 1.0, 1e-12);
+  EXPECT_NEAR(d.minGap, 8.5e-6 * (1 - 0.02 * 0.5) * 0.3, 1e-15);  // inner films in branch 2: eps 0.7
+}
+
+TEST(RunFigureData, FormatOneRunHasNoOrbitsOrEccentricities) {
+  const std::string path = writeRun();
+  const RunData run = readRunFile(path);
+  EXPECT_THROW(orbitFromRun(run, path, "", 1.0), InputError);
+  EXPECT_THROW(eccentricityFromRun(run, path), InputError);
+  EXPECT_THROW(filmFromSnapshot(run, path, 0, readFieldSnapshot(path, 0, 0)), InputError);
 }
 
 }  // namespace

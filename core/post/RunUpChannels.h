@@ -1,0 +1,29 @@
+#pragma once
+// Which run-file channels the analysis reads, derived from the run's own names (the
+// run-up's naming convention, core/io/RunFile.h):
+//   sensor planes   dofs "<S>.x", "<S>.y" with S = "S" followed by digits (S1, S2, S3)
+//   bearing planes  "<B>.shaft.x", "<B>.shaft.y" (journal centre) of each bearing B
+//   bearings        from RunLayout::filmGeometry: the film whose outer body is a ring
+//                   (outerX set) is the inner film (journal in ring, c_i), the film whose
+//                   outer body is the housing (outerX empty) the outer film (ring in
+//                   housing, c_a); the ring is the one named B or "B.ring".
+// A run without film geometry (format 1) has no bearings here.
+#include <string>
+#include <vector>
+
+#include "core/io/RunFile.h"
+#include "core/post/RunUpAnalysis.h"
+
+namespace rotorsim {
+
+// Sensor planes S1, S2, ... in the dof order, then one per bearing plane ("B1", "B2").
+std::vector<AnalysisSensor> sensorsFromLayout(const RunLayout& layout);
+
+// One per bearing station in the film order; a station without both an inner and an outer
+// film is an InputError naming it (path: for the message).
+std::vector<AnalysisBearing> bearingsFromLayout(const RunLayout& layout, const std::string& path);
+
+// Index of the ring named `bearing` or "<bearing>.ring"; -1 if none.
+int ringIndexOf(const RunLayout& layout, const std::string& bearing);
+
+}  // namespace rotorsim
