@@ -15,5 +15,6 @@ void registerModesCommand(CLI::App& app, CommandAction& run);
 void registerValidateCommand(CLI::App& app, CommandAction& run);
 void registerRenderCommand(CLI::App& app, CommandAction& run);
 void registerCompareCommand(CLI::App& app, CommandAction& run);
+void registerAnalyzeCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace rotorsim::app

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   rotorsim::app::registerValidateCommand(app, run);
   rotorsim::app::registerRenderCommand(app, run);
   rotorsim::app::registerCompareCommand(app, run);
+  rotorsim::app::registerAnalyzeCommand(app, run);
 
   try {
     app.parse(argc, argv);

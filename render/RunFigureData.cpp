@@ -224,6 +224,21 @@ OrbitData orbitFromRun(const RunData& run, const std::string& path, const std::s
   return d;
 }
 
+void addEccentricitySeries(LinePlotData& d, const BearingAnalysis& ba, const std::string& label,
+                           const std::string& model) {
+  // Each bin at the mean speed of its samples (a bin's centre may lie beyond the run's end).
+  d.series.push_back({label + " \u03b5_S (journal in ring)", model, ba.shaftEccentricity.speed,
+                      ba.shaftEccentricity.max, false});
+  d.series.push_back({label + " \u03b5_FRB (ring in housing)", model, ba.ringEccentricity.speed,
+                      ba.ringEccentricity.max, true});
+  // Eccentricities above 1 mean contact (roughness overlap): open the axis to show them.
+  double top = std::max(1.0, d.yMax);
+  for (const auto& s : d.series)
+    for (double v : s.y) top = std::max(top, v);
+  d.yMin = 0;
+  d.yMax = top > 1 ? std::ceil(top * 10) / 10 : 1.0;
+}
+
 LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, double binWidth) {
   const auto bearings = bearingsFromLayout(run.layout, path);
   if (bearings.empty()) filmGeometryOf(run, path, 0);
@@ -237,24 +252,8 @@ LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, do
   d.yLabel = "Eccentricity \u03b5 [\u2212]";
   d.yMin = 0;
   d.yMax = 1;
-  for (std::size_t b = 0; b < a.bearings.size(); ++b) {
-    const BearingAnalysis& ba = a.bearings[b];
-    const std::string model = b == 0 ? run.meta.model : "";
-    auto centres = [](const SpeedBins& s) {
-      std::vector<double> x(s.from.size());
-      for (std::size_t i = 0; i < x.size(); ++i) x[i] = 0.5 * (s.from[i] + s.to[i]);
-      return x;
-    };
-    d.series.push_back({ba.name + " \u03b5_S (journal in ring)", model, centres(ba.shaftEccentricity),
-                        ba.shaftEccentricity.max, false});
-    d.series.push_back({ba.name + " \u03b5_FRB (ring in housing)", model, centres(ba.ringEccentricity),
-                        ba.ringEccentricity.max, true});
-  }
-  // Eccentricities above 1 mean contact (roughness overlap): open the axis to show them.
-  double top = 1;
-  for (const auto& s : d.series)
-    for (double v : s.y) top = std::max(top, v);
-  d.yMax = top > 1 ? std::ceil(top * 10) / 10 : 1.0;
+  for (std::size_t b = 0; b < a.bearings.size(); ++b)
+    addEccentricitySeries(d, a.bearings[b], a.bearings[b].name, b == 0 ? run.meta.model : "");
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/io/RunFile.h"
+#include "core/post/RunUpAnalysis.h"
 #include "core/post/Waterfall.h"
 #include "render/FigureData.h"
 #include "render/SyntheticData.h"
@@ -49,6 +50,12 @@ OrbitData orbitFromRun(const RunData& run, const std::string& path, const std::s
 // Eq. 17 over rotor speed (core/post: maximum per 10 Hz bin): eps_S solid, eps_FRB dashed,
 // per bearing; the first bearing in the model's colour.
 LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, double binWidth = 10.0);
+
+// Adds eps_S (solid) and eps_FRB (dashed) of one analysed bearing over rotor speed (bin
+// centres, maximum per bin) as two series labelled "<label> eps_S ...", in `model`'s colour
+// (empty model: the palette's next colour).
+void addEccentricitySeries(LinePlotData& plot, const BearingAnalysis& bearing, const std::string& label,
+                           const std::string& model);
 
 // A frame of the run-up video at `time` [s], from the run alone.
 struct DashboardRunOptions {

@@ -11,7 +11,7 @@ SpeedBins binOverSpeed(std::span<const double> speed, std::span<const double> va
   if (speed.size() != value.size()) throw std::invalid_argument("binOverSpeed: length mismatch");
   if (!(width > 0.0)) throw std::invalid_argument("binOverSpeed: bin width must be > 0");
   struct Acc {
-    double max = -INFINITY, min = INFINITY, sum = 0.0;
+    double max = -INFINITY, min = INFINITY, sum = 0.0, speedSum = 0.0;
     std::size_t n = 0;
   };
   std::map<long long, Acc> bins;  // ordered by speed; a run-up fills each bin once
@@ -21,6 +21,7 @@ SpeedBins binOverSpeed(std::span<const double> speed, std::span<const double> va
     a.max = std::max(a.max, value[k]);
     a.min = std::min(a.min, value[k]);
     a.sum += value[k];
+    a.speedSum += speed[k];
     ++a.n;
   }
   SpeedBins out;
@@ -32,6 +33,7 @@ SpeedBins binOverSpeed(std::span<const double> speed, std::span<const double> va
     out.min.push_back(a.min);
     out.mean.push_back(a.sum / static_cast<double>(a.n));
     out.count.push_back(a.n);
+    out.speed.push_back(a.speedSum / static_cast<double>(a.n));
   }
   return out;
 }

@@ -14,6 +14,7 @@ struct SpeedBins {
   std::vector<double> from, to;         // bin limits [Hz]; only bins holding samples
   std::vector<double> max, mean, min;   // of the channel in the bin
   std::vector<std::size_t> count;       // samples in the bin
+  std::vector<double> speed;            // mean rotor speed of the bin's samples [Hz] (where to plot it)
 };
 
 // Bins [k w, (k+1) w) of rotor speed; empty bins are left out. std::invalid_argument on

@@ -93,3 +93,40 @@ rotorsim_synthetic_test(render.time_after_run 2 "--time = 9.*outside"
   render --figure orbit --input ${SYN}/hs --time 9 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 rotorsim_synthetic_test(render.unknown_bearing 2 "--bearing = B9: not in"
   render --figure orbit --input ${SYN}/hs --bearing B9 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+
+# rotorsim analyze on the synthetic run-ups: the planted branches come back within one
+# window (speed) and one bin (frequency), every film has its F_min, the figures exist.
+add_executable(check_analysis_json check_analysis_json.cpp)
+target_link_libraries(check_analysis_json PRIVATE nlohmann_json::nlohmann_json)
+set(ANA ${CMAKE_CURRENT_BINARY_DIR}/analyze_hs)
+rotorsim_synthetic_test(analyze.synthetic 0 "wrote .*analysis.json" analyze ${SYN}/hs --out ${ANA})
+set_tests_properties(cli.analyze.synthetic PROPERTIES FIXTURES_SETUP analyzed_hs)
+function(rotorsim_analyzed_test name)
+  add_test(NAME cli.${name} COMMAND ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED analyzed_hs TIMEOUT 60)
+endfunction()
+rotorsim_analyzed_test(analyze.first_whip $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json S2 0 658 1038 250)
+rotorsim_analyzed_test(analyze.second_whip $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json S2 1 1329 2368)
+rotorsim_analyzed_test(analyze.third_whip_bearing_plane $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json B1 2 2500 3000)
+set(ANA_CHECK "cd ${ANA}")
+foreach(f waterfall_S2 spectrogram_S2 waterfall_B1 spectrogram_B1 waterfall_B2 spectrogram_B2 eccentricity ring_speed
+          field_B1.inner field_B1.outer field_B2.inner field_B2.outer)
+  string(APPEND ANA_CHECK " && test -s ${f}.png")
+endforeach()
+rotorsim_analyzed_test(analyze.figures sh -c "${ANA_CHECK}")
+rotorsim_synthetic_test(analyze.no_figures 0 "wrote .*analyze_tp/analysis.json" analyze ${SYN}/tp/run.h5 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/analyze_tp)
+rotorsim_cli_test(analyze.missing_run 2 "no such run file" analyze /nonexistent/run)
+rotorsim_cli_test(analyze.no_dir 2 "DIR is required" analyze)
+rotorsim_synthetic_test(analyze.unwritable_out 2 "--out = /proc/rotorsim: cannot create" analyze ${SYN}/hs --no-figures --out /proc/rotorsim)
+
+# The study report (app/StudyReport.h) on the two synthetic runs: Table 5 with our columns.
+add_executable(make_study_report make_study_report.cpp ${PROJECT_SOURCE_DIR}/app/StudyReport.cpp)
+target_link_libraries(make_study_report PRIVATE rotorsim_core rotorsim_render)
+target_include_directories(make_study_report PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.study_report.synthetic COMMAND sh ${EXPECT} 0 "wrote .*waterfall_compare_S2.png" --
+  $<TARGET_FILE:make_study_report> ${SYN}/hs ${SYN}/tp ${CMAKE_CURRENT_BINARY_DIR}/study)
+set_tests_properties(cli.study_report.synthetic PROPERTIES FIXTURES_REQUIRED synthetic_runs FIXTURES_SETUP study_report
+  TIMEOUT 120)
+add_test(NAME cli.study_report.table5_rows COMMAND sh -c
+  "grep -E '^\\| 2nd oil whip \\[Hz\\] \\| 1383–2633 \\| 1329–2368 \\| 1303–2511 \\| 13[0-9][0-9]–23[0-9][0-9] \\| 1[23][0-9][0-9]–2[45][0-9][0-9] \\|' ${CMAKE_CURRENT_BINARY_DIR}/study/table5.md")
+set_tests_properties(cli.study_report.table5_rows PROPERTIES FIXTURES_REQUIRED study_report)

@@ -40,6 +40,7 @@ TEST(SpeedBins, MaxMeanMinPerBin) {
     EXPECT_NEAR(b.min[k], 10.0 * k, 1e-6);
     EXPECT_NEAR(b.mean[k], 10.0 * k + 4.95, 1e-6);
     EXPECT_DOUBLE_EQ(b.from[k], 10.0 * k);
+    EXPECT_NEAR(b.speed[k], 10.0 * k + 4.95, 1e-6);  // mean speed of the bin's samples (value = speed)
   }
 }
 

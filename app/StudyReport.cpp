@@ -1,0 +1,215 @@
+#include "app/StudyReport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "core/InputError.h"
+#include "core/post/RunUpChannels.h"
+#include "core/post/Table5.h"
+#include "render/FieldFigure.h"
+#include "render/Figure.h"
+#include "render/PlotFigures.h"
+#include "render/Png.h"
+#include "render/Renderer.h"
+#include "render/RunFigureData.h"
+#include "render/RunUpFigures.h"
+
+namespace rotorsim::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+void createDirectory(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw InputError(fmt::format("--out = {}: cannot create the folder", dir));
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw InputError(fmt::format("{}: cannot write", path));
+}
+
+// The figures show the disk sensor S2 and the bearing planes (the paper's Figs. 10-11).
+bool figureSensor(const AnalysisSensor& s, const std::vector<AnalysisBearing>& bearings) {
+  if (s.name == "S2") return true;
+  for (const auto& b : bearings)
+    if (b.name == s.name) return true;
+  return false;
+}
+
+std::string planeName(const std::string& sensor) {
+  return sensor.size() > 1 && sensor[0] == 'S' ? "sensor " + sensor : "bearing plane " + sensor;
+}
+
+std::string modelName(const std::string& model) {
+  if (model == "half-sommerfeld") return "Half-Sommerfeld";
+  if (model == "two-phase") return "two-phase";
+  return model;
+}
+
+const SensorAnalysis* findSensor(const RunUpAnalysis& a, const std::string& name) {
+  for (const auto& s : a.sensors)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+// Print sizes (FIGURES.md): double column 175 mm at 300 dpi.
+FigureSize doubleColumn(double heightMm = 110) { return {175, heightMm, 300}; }
+
+}  // namespace
+
+AnalyzedRun analyzeRunDirectory(const std::string& runDir, const RunUpAnalysisParams& params) {
+  AnalyzedRun r;
+  std::error_code ec;
+  r.dir = runDir;
+  r.path = fs::is_directory(runDir, ec) ? (fs::path(runDir) / "run.h5").string() : runDir;
+  if (!fs::is_directory(runDir, ec)) r.dir = fs::path(runDir).parent_path().string();
+  r.run = readRunFile(r.path);
+  if (r.run.series.samples == 0) throw InputError(r.path + ": no samples recorded (nothing to analyse)");
+  r.sensors = sensorsFromLayout(r.run.layout);
+  if (r.sensors.empty())
+    throw InputError(r.path + ": no sensor planes found (dofs named S<k>.x/S<k>.y or <bearing>.shaft.x/.y)");
+  r.bearings = bearingsFromLayout(r.run.layout, r.path);
+  r.analysis = analyzeRunUp(r.run, r.sensors, r.bearings, params);
+  return r;
+}
+
+std::vector<std::string> writeRunAnalysis(const AnalyzedRun& r, const std::string& outDir, bool figures) {
+  createDirectory(outDir);
+  std::vector<std::string> written;
+  nlohmann::json j = analysisJson(r.analysis);
+  j["run_file"] = r.path;
+  j["model"] = r.run.meta.model;
+  j["status"] = r.run.meta.status;
+  j["stop_time_s"] = r.run.meta.stopTime;
+  const std::string json = (fs::path(outDir) / "analysis.json").string();
+  writeText(json, j.dump(2) + "\n");
+  written.push_back(json);
+  if (!figures) return written;
+
+  Renderer renderer;
+  const std::string model = modelName(r.run.meta.model);
+  auto save = [&](const Figure& fig, const std::string& name) {
+    const std::string p = (fs::path(outDir) / name).string();
+    PngMetadata meta = fig.metadata;
+    meta.text.push_back({"Source", r.path});
+    writePng(p, fig.image, meta);
+    written.push_back(p);
+  };
+  for (const SensorAnalysis& s : r.analysis.sensors) {
+    const auto spec = std::find_if(r.sensors.begin(), r.sensors.end(), [&](const auto& x) { return x.name == s.name; });
+    if (spec == r.sensors.end() || !figureSensor(*spec, r.bearings)) continue;
+    const SpectrumMap m = spectrumMapOf(s.waterfall, spec->xDof);
+    save(renderRunUpWaterfall(renderer, m, fmt::format("Waterfall at {}, x ({})", planeName(s.name), model),
+                              doubleColumn(120)),
+         "waterfall_" + s.name + ".png");
+    save(renderRunUpSpectrogram(renderer, m, fmt::format("Spectrum at {}, x ({})", planeName(s.name), model),
+                                doubleColumn()),
+         "spectrogram_" + s.name + ".png");
+  }
+  if (!r.analysis.bearings.empty()) {
+    LinePlotData e;
+    e.title = "Normalised eccentricities (Eq. 17), max per " +
+              fmt::format("{:g}", r.analysis.params.speedBinWidth) + " Hz, " + model;
+    e.xLabel = "Rotor speed f [Hz]";
+    e.yLabel = "Eccentricity \u03b5 [\u2212]";
+    for (std::size_t b = 0; b < r.analysis.bearings.size(); ++b)
+      addEccentricitySeries(e, r.analysis.bearings[b], r.analysis.bearings[b].name, b == 0 ? r.run.meta.model : "");
+    save(renderLinePlotFigure(renderer, e, doubleColumn(), "eccentricity"), "eccentricity.png");
+  }
+  if (!r.analysis.bearings.empty()) {
+    // Mean per speed bin (the per-sample ratio carries the ring's spin-up transient noise);
+    // y from 0, so a constant ratio reads as one, not as rounding noise on a zoomed axis.
+    LinePlotData ring;
+    ring.title = fmt::format("Ring speed ratio, mean per {:g} Hz, {}", r.analysis.params.speedBinWidth, model);
+    ring.xLabel = "Rotor speed f [Hz]";
+    ring.yLabel = "Ring speed / rotor speed \u03c9_R/\u03a9 [\u2212]";
+    double top = 0;
+    for (std::size_t b = 0; b < r.analysis.bearings.size(); ++b) {
+      const SpeedBins& bins = r.analysis.bearings[b].ringSpeedRatio;
+      Series s{r.analysis.bearings[b].name, b == 0 ? r.run.meta.model : "", bins.speed, bins.mean, b > 0};
+      for (double v : bins.mean) top = std::max(top, v);
+      ring.series.push_back(std::move(s));
+    }
+    ring.yMin = 0;
+    ring.yMax = std::max(0.5, std::ceil(top * 11) / 10);
+    save(renderLinePlotFigure(renderer, ring, doubleColumn(), "ring-speed"), "ring_speed.png");
+  }
+  // The fields at the instant of minimum F (paper Fig. 13), per film.
+  if (!r.run.layout.filmGeometry.empty()) {
+    for (std::size_t f = 0; f < r.analysis.films.size(); ++f) {
+      const FilmAnalysis& fa = r.analysis.films[f];
+      if (fa.nearestSnapshot < 0) continue;
+      const FieldSnapshot snap = readFieldSnapshot(r.path, int(f), std::size_t(fa.nearestSnapshot));
+      const FilmExample ex = filmFromSnapshot(r.run, r.path, int(f), snap);
+      FieldFigureOptions o;
+      o.size = doubleColumn();
+      const std::size_t k = sampleAtTime(r.run, r.path, std::clamp(snap.time, r.run.series.time.front(),
+                                                                    r.run.series.time.back()));
+      o.title = fmt::format("{} at t = {:.4f} s, f = {:.0f} Hz ({}); run-up F_min = {:.3f} at t = {:.4f} s", fa.name,
+                            snap.time, r.run.series.rotorSpeed[k], model, fa.minFraction.value, fa.minFraction.time);
+      save(renderFieldFigure(renderer, ex.spec, ex.result, o), "field_" + fa.name + ".png");
+    }
+  }
+  return written;
+}
+
+std::vector<std::string> writeStudyReport(const std::string& hsDir, const std::string& tpDir,
+                                          const std::string& outDir) {
+  const AnalyzedRun hs = analyzeRunDirectory(hsDir), tp = analyzeRunDirectory(tpDir);
+  createDirectory(outDir);
+  std::vector<std::string> written;
+  const std::string bearingPlane = hs.bearings.empty() ? "S2" : hs.bearings.front().name;
+  const Table5 table = buildTable5(hs.analysis, hs.path + " (" + hs.run.meta.model + ")", tp.analysis,
+                                   tp.path + " (" + tp.run.meta.model + ")", "S2", bearingPlane);
+  const std::string md = (fs::path(outDir) / "table5.md").string(), js = (fs::path(outDir) / "table5.json").string();
+  writeText(md, "# Table 5: rotor response, paper and rotorsim\n\n" + table5Markdown(table));
+  writeText(js, table5Json(table).dump(2) + "\n");
+  written.push_back(md);
+  written.push_back(js);
+
+  Renderer renderer;
+  auto save = [&](const Figure& fig, const std::string& name) {
+    const std::string p = (fs::path(outDir) / name).string();
+    PngMetadata meta = fig.metadata;
+    meta.text.push_back({"Source", hs.path + ", " + tp.path});
+    writePng(p, fig.image, meta);
+    written.push_back(p);
+  };
+  // Figs. 10-11: the disk and the bearing planes, Half-Sommerfeld left, two-phase right.
+  std::vector<std::string> planes{"S2"};
+  for (const auto& b : hs.bearings) planes.push_back(b.name);
+  for (const auto& name : planes) {
+    const SensorAnalysis *a = findSensor(hs.analysis, name), *b = findSensor(tp.analysis, name);
+    if (!a || !b) continue;
+    const std::string dof = name == "S2" ? "S2.x" : name + ".shaft.x";
+    save(renderSideBySideWaterfalls(renderer, spectrumMapOf(a->waterfall, dof),
+                                    fmt::format("{}: {}", planeName(name), modelName(hs.run.meta.model)),
+                                    spectrumMapOf(b->waterfall, dof),
+                                    fmt::format("{}: {}", planeName(name), modelName(tp.run.meta.model)),
+                                    FigureSize{175, 85, 300}),
+         "waterfall_compare_" + name + ".png");
+  }
+  // Fig. 12: both models' eccentricities in one plot per bearing.
+  for (std::size_t k = 0; k < hs.analysis.bearings.size() && k < tp.analysis.bearings.size(); ++k) {
+    LinePlotData e;
+    e.title = "Normalised eccentricities at " + hs.analysis.bearings[k].name + " (Eq. 17), max per 10 Hz";
+    e.xLabel = "Rotor speed f [Hz]";
+    e.yLabel = "Eccentricity \u03b5 [\u2212]";
+    addEccentricitySeries(e, hs.analysis.bearings[k], modelName(hs.run.meta.model), hs.run.meta.model);
+    addEccentricitySeries(e, tp.analysis.bearings[k], modelName(tp.run.meta.model), tp.run.meta.model);
+    save(renderLinePlotFigure(renderer, e, doubleColumn(), "eccentricity"),
+         "eccentricity_compare_" + hs.analysis.bearings[k].name + ".png");
+  }
+  for (const auto& p : written) std::printf("wrote %s\n", p.c_str());
+  return written;
+}
+
+}  // namespace rotorsim::app

@@ -1,0 +1,59 @@
+// `rotorsim analyze DIR [--out DIR2]`: the post-processing of a recorded run-up (issue 6).
+// Reads DIR/run.h5, finds the sensor planes and bearings from the file's channel names and
+// film geometry, runs core/post's analysis and writes DIR2/analysis.json plus the figures.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/Commands.h"
+#include "app/StudyReport.h"
+
+namespace rotorsim::app {
+
+namespace {
+
+struct AnalyzeOptions {
+  std::string dir, out;
+  bool noFigures = false;
+};
+
+int runAnalyze(const AnalyzeOptions& o) {
+  const AnalyzedRun r = analyzeRunDirectory(o.dir);
+  const std::string out = o.out.empty() ? r.dir : o.out;
+  const auto written = writeRunAnalysis(r, out, !o.noFigures);
+  std::printf("analysed %s (%s, status %s, %zu samples, %zu sensor planes, %zu bearings, %zu films)\n",
+              r.path.c_str(), r.run.meta.model.c_str(), r.run.meta.status.c_str(), r.run.series.samples,
+              r.sensors.size(), r.bearings.size(), r.analysis.films.size());
+  for (const auto& s : r.analysis.sensors) {
+    std::printf("  %-3s branches [Hz]:", s.name.c_str());
+    if (s.whip.ranges.empty()) std::printf(" none");
+    for (const auto& w : s.whip.ranges) std::printf(" %.0f-%.0f (%.0f Hz)", w.from, w.to, w.meanFrequency);
+    std::printf("; 1X resonance %.0f Hz%s\n", s.whip.resonance.rotorSpeed, s.whip.resonance.atEdge ? " (at the edge)" : "");
+  }
+  for (const auto& f : r.analysis.films)
+    if (f.minFraction.found)
+      std::printf("  %-9s F_min %.3f at %.0f Hz (t = %.4f s)\n", f.name.c_str(), f.minFraction.value,
+                  f.minFraction.rotorSpeed, f.minFraction.time);
+  for (const auto& p : written) std::printf("wrote %s\n", p.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void registerAnalyzeCommand(CLI::App& app, CommandAction& run) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  CLI::App* c = app.add_subcommand(
+      "analyze",
+      "Analyse a recorded run-up (DIR/run.h5): waterfalls, oil-whip ranges, 1X resonance, eccentricities, "
+      "minimum lubricant fraction; writes analysis.json and PNG figures");
+  c->add_option("DIR", o->dir, "Run directory of `rotorsim run` (or its run.h5 file)")->required();
+  c->add_option("--out", o->out, "Folder for analysis.json and the figures (default: DIR)");
+  c->add_flag("--no-figures", o->noFigures, "Write analysis.json only");
+  c->footer(
+      "analysis.json: per sensor whip_ranges_Hz [[from, to], ...] (rotor speed [Hz]), whip_frequencies_Hz, "
+      "whirl ratios, synchronous_resonance_Hz, the window used; per bearing eps_S_max, eps_FRB_max; per film "
+      "lubricant_fraction_min with at_speed_Hz [Hz] and at_time_s [s]. Thresholds: core/post/OilWhipDetection.h.");
+  c->callback([o, &run] { run = [o] { return runAnalyze(*o); }; });
+}
+
+}  // namespace rotorsim::app

@@ -1,0 +1,108 @@
+// Table 5 from two synthetic run-ups whose branches are the paper's Half-Sommerfeld and
+// two-phase ranges (tests/support/SyntheticRunFile.h): the rows must give them back within
+// one window's speed change, the resonance within one window of the Jeffcott peak.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/InputError.h"
+#include "core/post/RunUpChannels.h"
+#include "core/post/Table5.h"
+#include "tests/support/SyntheticRunFile.h"
+
+namespace rotorsim {
+namespace {
+
+RunUpAnalysis analyseSynthetic(const testing::SyntheticRunSpec& spec) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("rotorsim_table5_" + std::to_string(::getpid()) + "_" + spec.model + ".h5");
+  testing::writeSyntheticRun(path.string(), spec);
+  const RunData run = readRunFile(path.string());
+  std::filesystem::remove(path);
+  return analyzeRunUp(run, sensorsFromLayout(run.layout), bearingsFromLayout(run.layout, path.string()));
+}
+
+struct Table5Test : ::testing::Test {
+  static void SetUpTestSuite() {
+    testing::SyntheticRunSpec hs, tp;
+    tp.model = "two-phase";
+    tp.whip1From = 670, tp.whip1To = 1070, tp.whip2From = 1303, tp.whip2To = 2511;
+    hs.fieldInterval = tp.fieldInterval = 1.0;
+    halfSommerfeld = new RunUpAnalysis(analyseSynthetic(hs));
+    twoPhase = new RunUpAnalysis(analyseSynthetic(tp));
+  }
+  static void TearDownTestSuite() {
+    delete halfSommerfeld;
+    delete twoPhase;
+  }
+  static RunUpAnalysis* halfSommerfeld;
+  static RunUpAnalysis* twoPhase;
+};
+RunUpAnalysis* Table5Test::halfSommerfeld = nullptr;
+RunUpAnalysis* Table5Test::twoPhase = nullptr;
+
+TEST_F(Table5Test, OurColumnsGiveThePlantedBranchesBack) {
+  const Table5 t = buildTable5(*halfSommerfeld, "hs.h5", *twoPhase, "tp.h5");
+  ASSERT_EQ(t.columns.size(), 5u);
+  const double window = halfSommerfeld->sensors[1].waterfall.window.speedChangePerWindow;
+  ASSERT_GT(window, 10.0);  // 16.7 Hz for the paper's 5 s ramp (core/post/Waterfall.h)
+  ASSERT_LT(window, 20.0);
+  const Table5Column& hs = t.columns[3];
+  const Table5Column& tp = t.columns[4];
+  EXPECT_NEAR(hs.whip1.from, 658, window);
+  EXPECT_NEAR(hs.whip1.to, 1038, window);
+  EXPECT_NEAR(hs.whip2.from, 1329, window);
+  EXPECT_NEAR(hs.whip2.to, 2368, window);
+  EXPECT_NEAR(tp.whip1.from, 670, window);
+  EXPECT_NEAR(tp.whip1.to, 1070, window);
+  EXPECT_NEAR(tp.whip2.from, 1303, window);
+  EXPECT_NEAR(tp.whip2.to, 2511, window);
+  // Jeffcott peak f_n / sqrt(1 - 2 zeta^2) = 1122.8 Hz (f_n = 1120 Hz, zeta = 0.05).
+  EXPECT_NEAR(hs.resonance, 1120 / std::sqrt(1 - 2 * 0.05 * 0.05), window);
+  EXPECT_FALSE(hs.resonanceAtEdge);
+  // Third branch at the bearing plane from 2500 Hz to the end (3000 Hz).
+  EXPECT_NEAR(hs.whip3.from, 2500, window);
+  EXPECT_NEAR(hs.whip3.to, 3000, window);
+  EXPECT_EQ(hs.diskBranches.size(), 2u);  // the third is not at the disk
+  EXPECT_EQ(hs.bearingBranches.size(), 3u);
+  // F_min 0.85 inner, 0.92 outer at 2415 Hz (planted; paper Fig. 13's numbers).
+  EXPECT_NEAR(tp.fMinInner, 0.85, 1e-6);
+  EXPECT_NEAR(tp.fMinOuter, 0.92, 1e-6);
+  EXPECT_NEAR(tp.fMinInnerSpeed, 2415, 0.06);  // nearest sample: 2667 Hz/s / 10 kHz apart
+}
+
+TEST_F(Table5Test, PaperColumnsAreTable5OfSection3) {
+  // MODEL.md §6 / seed paper Sect. 3, Table 5 and the text to Fig. 13.
+  const auto p = paperTable5Columns();
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p[0].whip1.from, 333);
+  EXPECT_EQ(p[0].whip2.to, 2633);
+  EXPECT_EQ(p[0].resonance, 1133);
+  EXPECT_EQ(p[1].whip2.from, 1329);
+  EXPECT_EQ(p[1].resonance, 1126);
+  EXPECT_EQ(p[2].whip2.to, 2511);
+  EXPECT_EQ(p[2].resonance, 1115);
+  EXPECT_EQ(p[2].fMinInner, 0.85);
+  EXPECT_EQ(p[2].fMinOuter, 0.92);
+  EXPECT_FALSE(p[0].whip3.found());  // not measured at the bearing plane
+}
+
+TEST_F(Table5Test, MarkdownAndJsonCarryTheRows) {
+  const Table5 t = buildTable5(*halfSommerfeld, "hs.h5", *twoPhase, "tp.h5");
+  const std::string md = table5Markdown(t);
+  EXPECT_NE(md.find("| 1st oil whip [Hz] | 333–1033 | 658–1038 | 670–1070 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Synchr. resonance [Hz] | 1133 | 1126 | 1115 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("0.850 / 0.920"), std::string::npos) << md;
+  const nlohmann::json j = table5Json(t);
+  ASSERT_EQ(j["columns"].size(), 5u);
+  EXPECT_EQ(j["columns"][0]["oil_whip_1_Hz"]["to_Hz"].get<double>(), 1033);
+  EXPECT_TRUE(j["columns"][0]["lubricant_fraction_min_inner"].is_null());
+  EXPECT_NEAR(j["columns"][4]["oil_whip_2_Hz"]["to_Hz"].get<double>(), 2511, 20);
+  EXPECT_THROW(buildTable5(*halfSommerfeld, "", *twoPhase, "", "S9"), InputError);
+}
+
+}  // namespace
+}  // namespace rotorsim
