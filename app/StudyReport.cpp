@@ -114,15 +114,15 @@ std::vector<std::string> writeRunAnalysis(const AnalyzedRun& r, const std::strin
                                 doubleColumn()),
          "spectrogram_" + s.name + ".png");
   }
-  if (!r.analysis.bearings.empty()) {
+  // One plot per bearing (the paper's Fig. 12), in the model's colour: eps_S solid, eps_FRB dashed.
+  for (const BearingAnalysis& b : r.analysis.bearings) {
     LinePlotData e;
-    e.title = "Normalised eccentricities (Eq. 17), max per " +
-              fmt::format("{:g}", r.analysis.params.speedBinWidth) + " Hz, " + model;
+    e.title = fmt::format("Normalised eccentricities at {} (Eq. 17), max per {:g} Hz, {}", b.name,
+                          r.analysis.params.speedBinWidth, model);
     e.xLabel = "Rotor speed f [Hz]";
     e.yLabel = "Eccentricity \u03b5 [\u2212]";
-    for (std::size_t b = 0; b < r.analysis.bearings.size(); ++b)
-      addEccentricitySeries(e, r.analysis.bearings[b], r.analysis.bearings[b].name, b == 0 ? r.run.meta.model : "");
-    save(renderLinePlotFigure(renderer, e, doubleColumn(), "eccentricity"), "eccentricity.png");
+    addEccentricitySeries(e, b, b.name, r.run.meta.model);
+    save(renderLinePlotFigure(renderer, e, doubleColumn(), "eccentricity"), "eccentricity_" + b.name + ".png");
   }
   if (!r.analysis.bearings.empty()) {
     // Mean per speed bin (the per-sample ratio carries the ring's spin-up transient noise);
@@ -134,7 +134,8 @@ std::vector<std::string> writeRunAnalysis(const AnalyzedRun& r, const std::strin
     double top = 0;
     for (std::size_t b = 0; b < r.analysis.bearings.size(); ++b) {
       const SpeedBins& bins = r.analysis.bearings[b].ringSpeedRatio;
-      Series s{r.analysis.bearings[b].name, b == 0 ? r.run.meta.model : "", bins.speed, bins.mean, b > 0};
+      // All bearings in the model's colour, told apart by the dash (B1 solid).
+      Series s{r.analysis.bearings[b].name, r.run.meta.model, bins.speed, bins.mean, b > 0};
       for (double v : bins.mean) top = std::max(top, v);
       ring.series.push_back(std::move(s));
     }
@@ -194,7 +195,7 @@ std::vector<std::string> writeStudyReport(const std::string& hsDir, const std::s
                                     fmt::format("{}: {}", planeName(name), modelName(hs.run.meta.model)),
                                     spectrumMapOf(b->waterfall, dof),
                                     fmt::format("{}: {}", planeName(name), modelName(tp.run.meta.model)),
-                                    FigureSize{175, 85, 300}),
+                                    FigureSize{175, 62, 300}),
          "waterfall_compare_" + name + ".png");
   }
   // Fig. 12: both models' eccentricities in one plot per bearing.

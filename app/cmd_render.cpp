@@ -149,7 +149,7 @@ int runRender(const RenderOptions& o) {
     fig = o.figure == "spectrogram" ? renderSpectrogramFigure(renderer, m, size)
                                     : renderWaterfallFigure(renderer, m, size);
   } else if (o.figure == "eccentricity") {
-    fig = renderLinePlotFigure(renderer, in ? eccentricityFromRun(in->run, in->path) : eccentricityCurves(), size,
+    fig = renderLinePlotFigure(renderer, in ? eccentricityFromRun(in->run, in->path, o.bearing) : eccentricityCurves(), size,
                                "eccentricity");
   } else if (o.figure == "ring-speed") {
     fig = renderLinePlotFigure(renderer, in ? ringSpeedFromRun(in->run, in->path) : ringSpeedCurves(), size, "ring-speed");
@@ -191,7 +191,7 @@ void registerRenderCommand(CLI::App& app, CommandAction& run) {
                 "Instant for field/surface (nearest snapshot), orbit and dashboard from a run (default: the end) [s]");
   c->add_option("--film-length", o->filmLength,
                 "Axial film length for field/surface from a run file without film geometry (format 1) [mm]");
-  c->add_option("--bearing", o->bearing, "Bearing whose orbits `orbit` draws from a run (default: the first)");
+  c->add_option("--bearing", o->bearing, "Bearing whose orbits / eccentricities orbit, eccentricity draw from a run (default: the first)");
   c->add_option("--revolutions", o->revolutions, "Orbit trace length for orbit/dashboard from a run [rotor revolutions] (default 5)");
   c->add_option("--dof", o->dof,
                 "Degree of freedom whose spectrum spectrogram/waterfall/dashboard show (default: first; dashboard S2.x)");

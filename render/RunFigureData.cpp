@@ -239,21 +239,30 @@ void addEccentricitySeries(LinePlotData& d, const BearingAnalysis& ba, const std
   d.yMax = top > 1 ? std::ceil(top * 10) / 10 : 1.0;
 }
 
-LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, double binWidth) {
-  const auto bearings = bearingsFromLayout(run.layout, path);
+LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, const std::string& bearing,
+                                 double binWidth) {
+  auto bearings = bearingsFromLayout(run.layout, path);
   if (bearings.empty()) filmGeometryOf(run, path, 0);
+  const auto it = bearing.empty() ? bearings.begin()
+                                  : std::find_if(bearings.begin(), bearings.end(),
+                                                 [&](const AnalysisBearing& b) { return b.name == bearing; });
+  if (it == bearings.end()) {
+    std::string names;
+    for (const auto& b : bearings) names += (names.empty() ? "" : ", ") + b.name;
+    throw InputError("--bearing = " + bearing + ": not in " + path + " (bearings: " + names + ")");
+  }
+  bearings = {*it};
   RunUpAnalysisParams p;
   p.speedBinWidth = binWidth;
   const RunUpAnalysis a = analyzeRunUp(run, {}, bearings, p);
   LinePlotData d;
-  d.title = "Normalised eccentricities (Eq. 17), max per " + std::to_string(int(std::lround(binWidth))) + " Hz, " +
-            run.meta.model;
+  d.title = "Normalised eccentricities at " + it->name + " (Eq. 17), max per " +
+            std::to_string(int(std::lround(binWidth))) + " Hz, " + run.meta.model;
   d.xLabel = "Rotor speed f [Hz]";
   d.yLabel = "Eccentricity \u03b5 [\u2212]";
   d.yMin = 0;
   d.yMax = 1;
-  for (std::size_t b = 0; b < a.bearings.size(); ++b)
-    addEccentricitySeries(d, a.bearings[b], a.bearings[b].name, b == 0 ? run.meta.model : "");
+  addEccentricitySeries(d, a.bearings.front(), a.bearings.front().name, run.meta.model);
   return d;
 }
 

@@ -47,9 +47,10 @@ std::size_t snapshotAtTime(const RunData& run, const std::string& path, int film
 OrbitData orbitFromRun(const RunData& run, const std::string& path, const std::string& bearing, double time,
                        double revolutions = 5.0);
 
-// Eq. 17 over rotor speed (core/post: maximum per 10 Hz bin): eps_S solid, eps_FRB dashed,
-// per bearing; the first bearing in the model's colour.
-LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, double binWidth = 10.0);
+// Eq. 17 over rotor speed (core/post: maximum per bin) of one bearing (empty: the first),
+// eps_S solid, eps_FRB dashed, in the model's colour.
+LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, const std::string& bearing = "",
+                                 double binWidth = 10.0);
 
 // Adds eps_S (solid) and eps_FRB (dashed) of one analysed bearing over rotor speed (bin
 // centres, maximum per bin) as two series labelled "<label> eps_S ...", in `model`'s colour

@@ -133,8 +133,9 @@ TEST(RunFigureData, OrbitsAreTheCentreDifferencesOverTheOperatingClearance) {
 TEST(RunFigureData, EccentricitiesOverSpeedAreEquation17) {
   const std::string& path = syntheticRun();
   const RunData run = readRunFile(path);
-  const LinePlotData d = eccentricityFromRun(run, path);
-  ASSERT_EQ(d.series.size(), 4u);  // eps_S, eps_FRB for B1 and B2
+  const LinePlotData d = eccentricityFromRun(run, path, "B2");
+  ASSERT_EQ(d.series.size(), 2u);  // eps_S, eps_FRB of B2
+  EXPECT_THROW(eccentricityFromRun(run, path, "B5"), InputError);
   const Series& epsS = d.series[0];
   const Series& epsR = d.series[1];
   EXPECT_TRUE(epsR.dashed);
