@@ -204,9 +204,9 @@ OrbitData orbitFromRun(const RunData& run, const std::string& path, const std::s
     --begin;
   }
   OrbitData d;
-  char title[96];
-  std::snprintf(title, sizeof title, "Orbits at %s, last %g revolutions to t = %.4g s", st->name.c_str(), revolutions,
-                t.time[end]);
+  char title[160];
+  std::snprintf(title, sizeof title, "Orbits at %s, last %g revolutions to t = %.4g s, %s", st->name.c_str(),
+                revolutions, t.time[end], run.meta.model.c_str());
   d.title = title;
   for (int film : {st->inner, st->outer}) {
     if (film < 0) continue;

@@ -2,6 +2,8 @@
 // and turned into figure data. Signals are closed forms, so the expected numbers are known.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,7 +22,7 @@ namespace {
 // speed the waterfall's window is T = 1/(0.1 x 200 Hz) = 50 ms (core/post/Waterfall.h), so
 // 200 Hz falls on bin 10 exactly: no scalloping, no chirp smear, the peak reads A.
 std::string writeRun() {
-  const std::string path = ::testing::TempDir() + "render_run.h5";
+  const std::string path = ::testing::TempDir() + "render_run_" + std::to_string(::getpid()) + ".h5";
   RunLayout layout;
   layout.dofNames = {"shaft_x", "shaft_y"};
   layout.ringNames = {"ring A"};
@@ -102,7 +104,8 @@ TEST(RunFigureData, FieldSnapshotDrawsAsAFilm) {
 // The synthetic run-up of tests/support/SyntheticRunFile.h (written once for these tests).
 const std::string& syntheticRun() {
   static const std::string path = [] {
-    const std::string p = ::testing::TempDir() + "render_synthetic_run.h5";
+    // One file per process: ctest -j runs each test as its own process.
+    const std::string p = ::testing::TempDir() + "render_synthetic_run_" + std::to_string(::getpid()) + ".h5";
     testing::SyntheticRunSpec spec;
     spec.fieldInterval = 0.25;
     testing::writeSyntheticRun(p, spec);
