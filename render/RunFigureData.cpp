@@ -105,6 +105,14 @@ FilmExample filmFromSnapshot(const RunData& run, const std::string& path, int fi
 
 namespace rotorsim {
 
+namespace {
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+}  // namespace
+
 const RunFilmGeometry& filmGeometryOf(const RunData& run, const std::string& path, int film) {
   const auto& g = run.layout.filmGeometry;
   if (g.empty())
@@ -126,8 +134,8 @@ std::size_t sampleAtTime(const RunData& run, const std::string& path, double tim
   const auto& t = run.series.time;
   if (t.empty()) throw InputError(path + ": no samples recorded");
   if (!(time >= t.front() && time <= t.back()))
-    throw InputError("--time = " + std::to_string(time) + ": outside the run's samples, must be in [" +
-                     std::to_string(t.front()) + ", " + std::to_string(t.back()) + "] [s]");
+    throw InputError("--time = " + number(time) + ": outside the run's samples, must be in [" + number(t.front()) +
+                     ", " + number(t.back()) + "] [s]");
   const std::size_t k = std::size_t(std::lower_bound(t.begin(), t.end(), time) - t.begin());
   if (k > 0 && (k == t.size() || time - t[k - 1] <= t[k] - time)) return k - 1;
   return k;
@@ -138,9 +146,8 @@ std::size_t snapshotAtTime(const RunData& run, const std::string& path, int film
   if (times.empty()) throw InputError(path + ": film " + run.layout.filmNames[film] + " has no field snapshots");
   const double slack = times.size() > 1 ? 0.5 * (times.back() - times.front()) / double(times.size() - 1) : 0.0;
   if (!(time >= times.front() - slack && time <= times.back() + slack))
-    throw InputError("--time = " + std::to_string(time) + ": outside film " + run.layout.filmNames[film] +
-                     "'s field snapshots, must be in [" + std::to_string(times.front()) + ", " +
-                     std::to_string(times.back()) + "] [s]");
+    throw InputError("--time = " + number(time) + ": outside film " + run.layout.filmNames[film] +
+                     "'s field snapshots, must be in [" + number(times.front()) + ", " + number(times.back()) + "] [s]");
   std::size_t index = 0;
   for (std::size_t k = 1; k < times.size(); ++k)
     if (std::abs(times[k] - time) < std::abs(times[index] - time)) index = k;
