@@ -115,6 +115,9 @@ foreach(f waterfall_S2 spectrogram_S2 waterfall_B1 spectrogram_B1 waterfall_B2 s
 endforeach()
 rotorsim_analyzed_test(analyze.figures sh -c "${ANA_CHECK}")
 rotorsim_synthetic_test(analyze.no_figures 0 "wrote .*analyze_tp/analysis.json" analyze ${SYN}/tp/run.h5 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/analyze_tp)
+rotorsim_synthetic_test(analyze.bad_threshold 2 "--relative-threshold = 0.5: must be in \\[1, 1e6\\]" analyze ${SYN}/hs --relative-threshold 0.5)
+# A 5 um absolute threshold is above the planted 3 and 4 um branches at S2: none found.
+rotorsim_synthetic_test(analyze.threshold_decides 0 "S2  branches \\[Hz\\]: none" analyze ${SYN}/hs --no-figures --absolute-threshold 5 --out ${CMAKE_CURRENT_BINARY_DIR}/analyze_hs_5um)
 rotorsim_cli_test(analyze.missing_run 2 "no such run file" analyze /nonexistent/run)
 rotorsim_cli_test(analyze.no_dir 2 "DIR is required" analyze)
 rotorsim_synthetic_test(analyze.unwritable_out 2 "--out = /proc/rotorsim: cannot create" analyze ${SYN}/hs --no-figures --out /proc/rotorsim)
