@@ -113,6 +113,10 @@ std::vector<std::string> writeRunAnalysis(const AnalyzedRun& r, const std::strin
     save(renderRunUpSpectrogram(renderer, m, fmt::format("Spectrum at {}, x ({})", planeName(s.name), model),
                                 doubleColumn()),
          "spectrogram_" + s.name + ".png");
+    save(renderRunUpSpectrogram(renderer, fullSpectrumMapOf(s.fullSpectrum, s.name),
+                                fmt::format("Full spectrum at {}, x + i y ({})", planeName(s.name), model),
+                                doubleColumn()),
+         "full_spectrum_" + s.name + ".png");
   }
   // One plot per bearing (the paper's Fig. 12), in the model's colour: eps_S solid, eps_FRB dashed.
   for (const BearingAnalysis& b : r.analysis.bearings) {

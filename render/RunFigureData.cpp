@@ -63,6 +63,23 @@ SpectrumMap spectrumMapOf(const Waterfall& w, const std::string& name) {
   return m;
 }
 
+SpectrumMap fullSpectrumMapOf(const Waterfall& w, const std::string& plane) {
+  if (w.slices() == 0 || w.bins() < 2) throw InputError("full spectrum of " + plane + ": run too short for one window");
+  const double top = *std::max_element(w.sliceSpeed.begin(), w.sliceSpeed.end());
+  const double limit = 1.25 * std::abs(top);
+  std::size_t b0 = 0, b1 = w.bins();
+  while (b0 + 2 < b1 && w.frequency[b0] < -limit) ++b0;
+  while (b1 > b0 + 2 && w.frequency[b1 - 1] > limit) --b1;
+  SpectrumMap m;
+  m.speed = w.sliceSpeed;
+  m.frequency.assign(w.frequency.begin() + long(b0), w.frequency.begin() + long(b1));
+  m.amplitude.reserve(w.slices() * (b1 - b0));
+  for (std::size_t s = 0; s < w.slices(); ++s)
+    m.amplitude.insert(m.amplitude.end(), w.slice(s) + b0, w.slice(s) + b1);
+  m.amplitudeLabel = "Amplitude of x + i y at " + plane + " [\u00b5m]";
+  return m;
+}
+
 int filmIndexInRun(const RunData& run, const std::string& path, const std::string& name) {
   const auto& names = run.layout.filmNames;
   if (names.empty()) throw InputError(path + ": the run has no films");

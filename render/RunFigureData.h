@@ -20,6 +20,9 @@ SpectrumMap spectrumFromRun(const RunData& run, const std::string& path, const s
 // The same as core/post data (slice times, window), and its conversion for the figures.
 Waterfall waterfallFromRun(const RunData& run, const std::string& path, const std::string& dofName);
 SpectrumMap spectrumMapOf(const Waterfall& waterfall, const std::string& dofName);
+// A full spectrum (x + i y, core/post computeFullSpectrumWaterfall) as a map, the bins cut to
+// |f| <= 1.25 x the top speed on both sides (backward whirl below zero).
+SpectrumMap fullSpectrumMapOf(const Waterfall& fullSpectrum, const std::string& planeName);
 
 // A recorded field snapshot as a film to draw, axial length given [m] (for run files
 // without film geometry); the snapshot's gap, when recorded, gives the minimum-gap line.

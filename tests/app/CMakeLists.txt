@@ -109,7 +109,7 @@ rotorsim_analyzed_test(analyze.first_whip $<TARGET_FILE:check_analysis_json> ${A
 rotorsim_analyzed_test(analyze.second_whip $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json S2 1 1329 2368)
 rotorsim_analyzed_test(analyze.third_whip_bearing_plane $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json B1 2 2500 3000)
 set(ANA_CHECK "cd ${ANA}")
-foreach(f waterfall_S2 spectrogram_S2 waterfall_B1 spectrogram_B1 waterfall_B2 spectrogram_B2 eccentricity_B1 eccentricity_B2 ring_speed
+foreach(f waterfall_S2 spectrogram_S2 full_spectrum_S2 full_spectrum_B1 waterfall_B1 spectrogram_B1 waterfall_B2 spectrogram_B2 eccentricity_B1 eccentricity_B2 ring_speed
           field_B1.inner field_B1.outer field_B2.inner field_B2.outer)
   string(APPEND ANA_CHECK " && test -s ${f}.png")
 endforeach()

@@ -11,6 +11,7 @@
 #include "core/io/RunFile.h"
 #include "render/FieldFigure.h"
 #include "render/PlotFigures.h"
+#include "core/post/Waterfall.h"
 #include "render/RunFigureData.h"
 #include "tests/support/SyntheticRunFile.h"
 
@@ -188,6 +189,33 @@ TEST(RunFigureData, SnapshotWithGeometryAndGapAndTheDashboard) {
   // F_min over the films at f = 1666.5 Hz, far from the 2415 Hz dip: 1 to 1e-12.
   EXPECT_NEAR(d.minFraction, 1.0, 1e-12);
   EXPECT_NEAR(d.minGap, 8.5e-6 * (1 - 0.02 * 0.5) * 0.3, 1e-15);  // inner films in branch 2: eps 0.7
+}
+
+TEST(RunFigureData, FullSpectrumMapKeepsBothWhirlDirectionsUpToTheShownRange) {
+  const std::string& path = syntheticRun();
+  const RunData run = readRunFile(path);
+  const Waterfall w = computeFullSpectrumWaterfall(dofColumn(run, "S2.x"), dofColumn(run, "S2.y"),
+                                                   run.series.rotorSpeed, run.layout.sampleRate);
+  const SpectrumMap m = fullSpectrumMapOf(w, "S2");
+  const double top = w.sliceSpeed.back(), bin = w.window.binWidth;
+  EXPECT_GE(m.frequency.front(), -1.25 * top - bin);
+  EXPECT_LT(m.frequency.front(), -1.25 * top + bin);
+  EXPECT_LE(m.frequency.back(), 1.25 * top + bin);
+  ASSERT_EQ(m.amplitude.size(), m.speed.size() * m.frequency.size());
+  // The planted orbits are forward circles: in the second branch (0.42X, 4 um), the peak
+  // sits at +0.42 f within a bin and the backward half holds less than 1 % of it.
+  const std::size_t nb = m.frequency.size();
+  for (std::size_t s = 0; s < m.speed.size(); ++s) {
+    if (m.speed[s] < 1500 || m.speed[s] > 2200) continue;
+    double fwd = 0, back = 0, fAt = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double a = m.amplitude[s * nb + b], f = m.frequency[b];
+      if (f > 0.1 * m.speed[s] && f < 0.8 * m.speed[s] && a > fwd) fwd = a, fAt = f;
+      if (f < 0) back = std::max(back, a);
+    }
+    EXPECT_NEAR(fAt, 0.42 * m.speed[s], bin) << m.speed[s];
+    EXPECT_LT(back, 0.01 * fwd) << m.speed[s];
+  }
 }
 
 TEST(RunFigureData, FormatOneRunHasNoOrbitsOrEccentricities) {
