@@ -179,6 +179,16 @@ std::vector<std::string> writeStudyReport(const std::string& hsDir, const std::s
   writeText(js, table5Json(table).dump(2) + "\n");
   written.push_back(md);
   written.push_back(js);
+  // Each run's full analysis beside the table (what the table's rows were chosen from).
+  for (const AnalyzedRun* r : {&hs, &tp}) {
+    nlohmann::json j = analysisJson(r->analysis);
+    j["run_file"] = r->path;
+    j["model"] = r->run.meta.model;
+    j["status"] = r->run.meta.status;
+    const std::string p = (fs::path(outDir) / ("analysis_" + r->run.meta.model + ".json")).string();
+    writeText(p, j.dump(2) + "\n");
+    written.push_back(p);
+  }
 
   Renderer renderer;
   auto save = [&](const Figure& fig, const std::string& name) {

@@ -27,7 +27,8 @@ AnalyzedRun analyzeRunDirectory(const std::string& runDir, const RunUpAnalysisPa
 // at the snapshot nearest its minimum F). Creates OUT. Returns the paths written.
 std::vector<std::string> writeRunAnalysis(const AnalyzedRun& run, const std::string& outDir, bool figures = true);
 
-// Analyses both runs and writes OUT/table5.md, OUT/table5.json, the side-by-side waterfalls
+// Analyses both runs and writes OUT/table5.md, OUT/table5.json, OUT/analysis_<model>.json
+// (each run's analysisJson), the side-by-side waterfalls
 // (Figs. 10-11: Half-Sommerfeld left, two-phase right, same axes and amplitude range) at S2
 // and at each bearing plane, and the eccentricities of both models in one plot per bearing
 // (Fig. 12). Prints and returns the paths written.
