@@ -16,5 +16,6 @@ void registerValidateCommand(CLI::App& app, CommandAction& run);
 void registerRenderCommand(CLI::App& app, CommandAction& run);
 void registerCompareCommand(CLI::App& app, CommandAction& run);
 void registerRunCommand(CLI::App& app, CommandAction& run);
+void registerAnalyzeCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace rotorsim::app

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   rotorsim::app::registerRenderCommand(app, run);
   rotorsim::app::registerCompareCommand(app, run);
   rotorsim::app::registerRunCommand(app, run);
+  rotorsim::app::registerAnalyzeCommand(app, run);
 
   try {
     app.parse(argc, argv);

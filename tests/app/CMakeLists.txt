@@ -78,3 +78,68 @@ rotorsim_cli_test(run.resume_nothing 2 "--resume .*: no run.h5" run --resume ${C
 add_test(NAME cli.run.short_runup_determinism_resume_ctrl_c
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_checks.sh ${ROTORSIM} ${RUN_CONFIGS}/checkpoint_5ms.toml ${CMAKE_CURRENT_BINARY_DIR}/run_checks)
 set_tests_properties(cli.run.short_runup_determinism_resume_ctrl_c PROPERTIES TIMEOUT 300)
+# Synthetic run-ups (tests/support/SyntheticRunFile.h) for analyze / render --input / the
+# study report: the paper's Half-Sommerfeld and two-phase branch ranges (Table 5) planted.
+add_executable(make_synthetic_run make_synthetic_run.cpp)
+target_link_libraries(make_synthetic_run PRIVATE rotorsim_core)
+target_include_directories(make_synthetic_run PRIVATE ${PROJECT_SOURCE_DIR})
+set(SYN ${CMAKE_CURRENT_BINARY_DIR}/synthetic)
+add_test(NAME cli.synthetic_runs COMMAND sh -c
+  "$<TARGET_FILE:make_synthetic_run> ${SYN}/hs half-sommerfeld 658 1038 1329 2368 && $<TARGET_FILE:make_synthetic_run> ${SYN}/tp two-phase 670 1070 1303 2511")
+set_tests_properties(cli.synthetic_runs PROPERTIES FIXTURES_SETUP synthetic_runs TIMEOUT 120)
+function(rotorsim_synthetic_test name code pattern)
+  rotorsim_cli_test(${name} ${code} "${pattern}" ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED synthetic_runs)
+endfunction()
+rotorsim_synthetic_test(render.orbit_from_run 0 "wrote .*cli_orbit_run.png: orbit"
+  render --figure orbit --input ${SYN}/hs --bearing B2 --time 2.0 --size 600x600 --dpi 100 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_orbit_run.png)
+rotorsim_synthetic_test(render.eccentricity_from_run 0 "wrote .*cli_ecc_run.png: eccentricity"
+  render --figure eccentricity --input ${SYN}/hs --size 800x500 --dpi 100 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_ecc_run.png)
+rotorsim_synthetic_test(render.dashboard_from_run 0 "wrote .*cli_dash_run.png: dashboard"
+  render --figure dashboard --input ${SYN}/tp --time 3.9 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dash_run.png)
+rotorsim_synthetic_test(render.field_from_run 0 "wrote .*cli_field_run.png: field"
+  render --figure field --input ${SYN}/tp/run.h5 --film B1.outer --time 3.9 --size 800x500 --dpi 100 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_field_run.png)
+rotorsim_synthetic_test(render.time_after_run 2 "--time = 9.*outside"
+  render --figure orbit --input ${SYN}/hs --time 9 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+rotorsim_synthetic_test(render.unknown_bearing 2 "--bearing = B9: not in"
+  render --figure orbit --input ${SYN}/hs --bearing B9 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+
+# rotorsim analyze on the synthetic run-ups: the planted branches come back within one
+# window (speed) and one bin (frequency), every film has its F_min, the figures exist.
+add_executable(check_analysis_json check_analysis_json.cpp)
+target_link_libraries(check_analysis_json PRIVATE nlohmann_json::nlohmann_json)
+set(ANA ${CMAKE_CURRENT_BINARY_DIR}/analyze_hs)
+rotorsim_synthetic_test(analyze.synthetic 0 "wrote .*analysis.json" analyze ${SYN}/hs --out ${ANA})
+set_tests_properties(cli.analyze.synthetic PROPERTIES FIXTURES_SETUP analyzed_hs)
+function(rotorsim_analyzed_test name)
+  add_test(NAME cli.${name} COMMAND ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED analyzed_hs TIMEOUT 60)
+endfunction()
+rotorsim_analyzed_test(analyze.first_whip $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json S2 0 658 1038 250)
+rotorsim_analyzed_test(analyze.second_whip $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json S2 1 1329 2368)
+rotorsim_analyzed_test(analyze.third_whip_bearing_plane $<TARGET_FILE:check_analysis_json> ${ANA}/analysis.json B1 2 2500 3000)
+set(ANA_CHECK "cd ${ANA}")
+foreach(f waterfall_S2 spectrogram_S2 full_spectrum_S2 full_spectrum_B1 waterfall_B1 spectrogram_B1 waterfall_B2 spectrogram_B2 eccentricity_B1 eccentricity_B2 ring_speed
+          field_B1.inner field_B1.outer field_B2.inner field_B2.outer)
+  string(APPEND ANA_CHECK " && test -s ${f}.png")
+endforeach()
+rotorsim_analyzed_test(analyze.figures sh -c "${ANA_CHECK}")
+rotorsim_synthetic_test(analyze.no_figures 0 "wrote .*analyze_tp/analysis.json" analyze ${SYN}/tp/run.h5 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/analyze_tp)
+rotorsim_synthetic_test(analyze.bad_threshold 2 "--relative-threshold = 0.5: must be in \\[1, 1e6\\]" analyze ${SYN}/hs --relative-threshold 0.5)
+# A 5 um absolute threshold is above the planted 3 and 4 um branches at S2: none found.
+rotorsim_synthetic_test(analyze.threshold_decides 0 "S2  branches \\[Hz\\]: none" analyze ${SYN}/hs --no-figures --absolute-threshold 5 --out ${CMAKE_CURRENT_BINARY_DIR}/analyze_hs_5um)
+rotorsim_cli_test(analyze.missing_run 2 "no such run file" analyze /nonexistent/run)
+rotorsim_cli_test(analyze.no_dir 2 "DIR is required" analyze)
+rotorsim_synthetic_test(analyze.unwritable_out 2 "--out = /proc/rotorsim: cannot create" analyze ${SYN}/hs --no-figures --out /proc/rotorsim)
+
+# The study report (app/StudyReport.h) on the two synthetic runs: Table 5 with our columns.
+add_executable(make_study_report make_study_report.cpp ${PROJECT_SOURCE_DIR}/app/StudyReport.cpp)
+target_link_libraries(make_study_report PRIVATE rotorsim_core rotorsim_render)
+target_include_directories(make_study_report PRIVATE ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.study_report.synthetic COMMAND sh ${EXPECT} 0 "wrote .*waterfall_compare_S2.png" --
+  $<TARGET_FILE:make_study_report> ${SYN}/hs ${SYN}/tp ${CMAKE_CURRENT_BINARY_DIR}/study)
+set_tests_properties(cli.study_report.synthetic PROPERTIES FIXTURES_REQUIRED synthetic_runs FIXTURES_SETUP study_report
+  TIMEOUT 120)
+add_test(NAME cli.study_report.table5_rows COMMAND sh -c
+  "grep -E '^\\| 2nd oil whip \\[Hz\\] \\| 1383–2633 \\| 1329–2368 \\| 1303–2511 \\| 13[0-9][0-9]–23[0-9][0-9] \\| 1[23][0-9][0-9]–2[45][0-9][0-9] \\|' ${CMAKE_CURRENT_BINARY_DIR}/study/table5.md")
+set_tests_properties(cli.study_report.table5_rows PROPERTIES FIXTURES_REQUIRED study_report)
