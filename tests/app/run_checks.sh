@@ -4,7 +4,8 @@
 #     `rotorsim render` (ring speed figure);
 #  2. the same input gives the same timeseries.csv, byte for byte (17 significant digits);
 #  3. a run stopped at 10 ms and continued with --resume to 20 ms equals the uninterrupted run;
-#  4. Ctrl-C (SIGINT) stops a run with exit code 130, status "interrupted" and a readable file.
+#  4. 200 ms of run-up go through `rotorsim analyze`: a complete analysis.json and figures;
+#  5. Ctrl-C (SIGINT) stops a run with exit code 130, status "interrupted" and a readable file.
 #   run_checks.sh ROTORSIM CONFIG_WITH_5MS_CHECKPOINTS WORKDIR
 set -e
 rs="$1"; cfg="$2"; w="$3"
@@ -20,6 +21,15 @@ cmp "$w/a/timeseries.csv" "$w/b/timeseries.csv" || { echo "same input, different
 "$rs" run "$cfg" --duration 0.012 --out "$w/c" --quiet
 "$rs" run "$cfg" --resume "$w/c" --duration 0.02 --quiet
 cmp "$w/a/timeseries.csv" "$w/c/timeseries.csv" || { echo "resumed run differs from the uninterrupted one"; exit 1; }
+time0=$(date +%s)
+"$rs" run "$cfg" --duration 0.2 --out "$w/e" --quiet
+echo "200 ms of run-up: $(( $(date +%s) - time0 )) s wall"
+"$rs" analyze "$w/e" > "$w/analyze.log"
+for key in whip_ranges_Hz whip_frequencies_Hz synchronous_resonance_Hz lubricant_fraction_min at_speed_Hz; do
+  grep -q "\"$key\"" "$w/e/analysis.json" || { echo "analysis.json lacks $key"; exit 1; }
+done
+n=$(ls "$w/e"/*.png | wc -l)
+[ "$n" -ge 5 ] || { echo "analyze wrote $n figures"; cat "$w/analyze.log"; exit 1; }
 "$rs" run "$cfg" --duration 2 --out "$w/d" --quiet &
 pid=$!
 sleep 6
