@@ -17,5 +17,6 @@ void registerRenderCommand(CLI::App& app, CommandAction& run);
 void registerCompareCommand(CLI::App& app, CommandAction& run);
 void registerRunCommand(CLI::App& app, CommandAction& run);
 void registerAnalyzeCommand(CLI::App& app, CommandAction& run);
+void registerStudyCommand(CLI::App& app, CommandAction& run);
 
 }  // namespace rotorsim::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   rotorsim::app::registerCompareCommand(app, run);
   rotorsim::app::registerRunCommand(app, run);
   rotorsim::app::registerAnalyzeCommand(app, run);
+  rotorsim::app::registerStudyCommand(app, run);
 
   try {
     app.parse(argc, argv);
