@@ -153,6 +153,7 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
   int exitCode = 0;
   auto lastProgress = Clock::now();
   const long steps0 = sim.statistics().steps;
+  const long filmSolves0 = sim.system().filmSolves();  // counted from the checkpoint on a resume
   long k = k0;
   double lastGood = sampleTime(k0);  // the last sample written
   try {
@@ -202,8 +203,10 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
   j["rejected_steps"] = st.rejectedSteps;
   j["rhs_evaluations"] = st.rhsEvaluations;
   j["jacobian_evaluations"] = st.jacobianEvaluations;
-  j["film_solves"] = sim.system().filmSolves();
-  j["film_solves_per_step"] = st.steps > 0 ? double(sim.system().filmSolves()) / double(st.steps) : 0.0;
+  const long filmSolves = sim.system().filmSolves() - filmSolves0;
+  j["failed_rhs"] = st.failedRhs;
+  j["film_solves"] = filmSolves;
+  j["film_solves_per_step"] = st.steps > 0 ? double(filmSolves) / double(st.steps) : 0.0;
   j["film_time_share"] = wall > 0 ? pool.busySeconds() / wall : 0.0;
   j["shaft_coordinates"] = {{"full_dof", sim.model().dofCount}, {"reduced", sim.reduced().size()},
                             {"interior_modes", sim.reduced().modeCount}};
@@ -219,7 +222,7 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
   if (o.progress)
     std::fprintf(stderr, "rotorsim run: %s after %.1f s wall, %ld steps (%ld rejected), %.1f film solves per step; wrote %s, %s, %s\n",
                  status.c_str(), wall, st.steps, st.rejectedSteps,
-                 st.steps > 0 ? double(sim.system().filmSolves()) / double(st.steps) : 0.0, runFile.c_str(),
+                 st.steps > 0 ? double(filmSolves) / double(st.steps) : 0.0, runFile.c_str(),
                  csvPath.c_str(), (std::filesystem::path(o.out) / "summary.json").c_str());
   return {status, exitCode, runFile};
 }

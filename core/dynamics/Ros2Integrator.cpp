@@ -42,6 +42,7 @@ void Ros2Integrator::initialize(double t0, std::span<const double> y0) {
   h_ = 0.0;
   f0Valid_ = false;
   jacobianAge_ = -1;
+  rejectedInARow_ = 0;
   stats_ = {};
 }
 
@@ -168,6 +169,7 @@ void Ros2Integrator::advanceTo(double tOut) {
     if (ok && errNorm <= 1.0) {
       t_ = cut ? tOut : t_ + h;
       y_ = yNew_;
+      rejectedInARow_ = 0;
       ++stats_.steps;
       stats_.lastStep = h;
       if (jacobianAge_ >= 0) ++jacobianAge_;
@@ -183,7 +185,10 @@ void Ros2Integrator::advanceTo(double tOut) {
       ++stats_.rejectedSteps;
       const double factor = ok ? std::clamp(kSafety / std::sqrt(errNorm), kMinShrink, 1.0) : 0.25;
       h_ = h * factor;
-      if (jacobianAge_ > 0) jacobianAge_ = -1;  // a stale Jacobian may be why: refresh it
+      // A stale Jacobian may be why, but a W-method keeps its order with any matrix and a
+      // single rejection is usually the step size's fault: refresh on the second rejection
+      // in a row only (a refresh costs a film solve per bearing state; measured in README).
+      if (++rejectedInARow_ >= 2 && jacobianAge_ > 0) jacobianAge_ = -1;
       if (h_ < minStep)
         throw IntegrationError(fmt::format("ros2: step size {:.3g} below the minimum at t = {:.6g}{}", h_, t_,
                                            ok ? "" : " (right-hand side fails)"));

@@ -43,6 +43,7 @@ class Ros2Integrator final : public TimeIntegrator {
   int n_ = 0;
   double t_ = 0.0, h_ = 0.0;
   bool f0Valid_ = false;
+  int rejectedInARow_ = 0;  // rejected attempts since the last accepted step
   int jacobianAge_ = 0;  // accepted steps since the Jacobian was computed (-1: none)
   Eigen::VectorXd y_, f0_, f2_, fJac_, k1_, k2_, yStage_, yNew_, err_, atol_;
   Eigen::MatrixXd jac_, w_;

@@ -23,9 +23,8 @@ struct RunUpSettings {
   // coarser (inner 64 x 16, outer 32 x 8), measured in README "Run-up speed and accuracy".
   int innerCellsCircumferential = 64, innerCellsAxial = 16;
   int outerCellsCircumferential = 32, outerCellsAxial = 8;
-  // Pressure at the inner film's hole mouths lowered by the centrifugal head of the oil
-  // column turning with the ring (MODEL.md §2, an option): p = p_s - rho w_R^2 (R_a^2 - R_i^2) / 2.
-  bool centrifugalHolePressure = false;
+  // Newton tolerance of the films' transient steps (FilmSpec::stepTolerance, scaled residual).
+  double filmStepTolerance = 1e-6;
 
   // Temperatures over speed (CSV, core/oil/TemperatureTable.h); empty = the built-in
   // estimate assets/temperatures_default.csv.
@@ -46,11 +45,13 @@ struct RunUpSettings {
   // accurate than rtol says. 1e-2 with 10 nm on displacements (0.1 % of c_i): README.
   double relativeTolerance = 1e-2;
   double displacementTolerance = 1e-8;  // absolute, on displacements [m]
-  int jacobianReuse = 20;               // ROS2: accepted steps per finite-difference Jacobian
+  int jacobianReuse = 50;               // ROS2: accepted steps per finite-difference Jacobian (measured best of 5, 20, 50, 200: README)
   // Shaft reduction (core/rotor/CraigBamptonReduction.h): interior modes kept below this,
   // twice the paper's top speed (the fixed-interface modes of the paper rotor are at
   // 1070, 3648, 4665, 5744, 15557 Hz).
   double reductionCutoffHz = 6000.0;
+  // Whether interior modes above 1.25 x the top speed enter the error test (RunUpSystem).
+  bool errorControlAboveBand = false;
 
   // Recording (run.h5): time series rate, field snapshot interval, checkpoint interval.
   double sampleRate = 10000.0;       // [Hz]: Nyquist 5 kHz > 1.25 x 3000 Hz

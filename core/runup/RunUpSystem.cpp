@@ -101,6 +101,7 @@ RunUpSystem::RunUpSystem(const RotorModel& model, const ReducedRotor& reduced, c
     o.cellsCircumferential = settings.outerCellsCircumferential;
     o.cellsAxial = settings.outerCellsAxial;
     FilmSpec outer = outerFilmSpec(st, o);
+    inner.stepTolerance = outer.stepTolerance = settings.filmStepTolerance;
     b.films = std::make_unique<FloatingRingBearing>(inner, outer, b.ringMass, b.ringInertia, Vec2{0.0, -model.gravity});
     bearings_.push_back(std::move(b));
   }
@@ -114,6 +115,16 @@ std::vector<double> RunUpSystem::absoluteTolerances(double tol) const {
   // Velocities are compared at the scale of the fastest whirl, 2 pi 3 kHz (tol * 2e4 /s).
   std::vector<double> a(dimension_, tol);
   for (int i = reducedSize_; i < 2 * reducedSize_; ++i) a[i] = 2e4 * tol;
+  // Interior modes above the band of interest (1.25 x the top speed, the waterfall's upper
+  // edge) stay in the model but out of the error test: they respond quasi-statically to
+  // what excites them in the band, and resolving their own ringing (kicked by the journals
+  // at near-contact whirl) would set the step (measured: 2 us with, see README).
+  const double band = 1.25 * std::max(profile_.speed(profile_.startTime()), profile_.speed(profile_.endTime())) /
+                      (2 * std::numbers::pi);
+  const int nb = static_cast<int>(reduced_.boundaryDofs.size());
+  if (settings_.errorControlAboveBand == false)
+    for (int m = 0; m < reduced_.modeCount; ++m)
+      if (reduced_.modeFrequencies[m] > band) a[nb + m] = a[reducedSize_ + nb + m] = 1e3;
   for (int b = 0; b < bearingCount(); ++b) {
     const int o = ringOffset(b);
     a[o + 2] = a[o + 3] = 2e4 * tol;
