@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/RunUpVideo.h"
 #include "app/WorkerPool.h"
 #include "core/InputError.h"
 #include "core/io/CsvTimeseries.h"
@@ -80,6 +81,11 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
   // --- input ------------------------------------------------------------------------------
   RotorConfig config = o.config.empty() ? defaultRotorConfig() : readRotorConfig(o.config);
   if (o.model) config.runUp.model = *o.model;
+  if (o.fieldInterval) {
+    if (!(*o.fieldInterval > 0.0 && std::isfinite(*o.fieldInterval)))
+      throw InputError(fmt::format("run: --fields-every = {} ms: must be > 0 [ms]", *o.fieldInterval * 1e3));
+    config.runUp.fieldInterval = *o.fieldInterval;
+  }
   if (o.duration && !(*o.duration > 0.0 && std::isfinite(*o.duration)))
     throw InputError(fmt::format("run: --duration = {}: must be > 0 [s]", *o.duration));
   if (o.threads < 1 || o.threads > 64) throw InputError(fmt::format("run: --threads = {}: must be in [1, 64]", o.threads));
@@ -103,6 +109,14 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
   meta.model = cavitationModelName(s.model);
   meta.configToml = config.text + fmt::format("\n# rotorsim run: model = \"{}\", simulated until t = {} s\n",
                                               meta.model, tEnd);
+
+  // The video (before any file is written, so bad video options leave nothing behind).
+  std::unique_ptr<RunUpVideo> video;
+  if (o.video && o.video->wanted()) {
+    if (o.resume)
+      throw InputError("run: --resume with --video: make the video of a resumed run with `rotorsim render --input DIR --video`");
+    video = std::make_unique<RunUpVideo>(*o.video, sim, t0, tEnd - t0, meta.model, o.videoRenderDelayMs);
+  }
 
   // --- start or resume -----------------------------------------------------------------
   const auto wall0 = Clock::now();
@@ -142,7 +156,8 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
       sim.markCheckpointInstant();
       writer->writeCheckpoint(sim.checkpoint());
     }
-    if (o.onSample) o.onSample(sim, k);
+    if (video) video->onSample(sim, sample);
+    if (o.onSample) o.onSample(sim, sample, k);
   };
   if (!o.resume) record(0);
 
@@ -172,8 +187,9 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
         const double done = sim.time() - t0, wall = seconds(wall0, now);
         const double rate = static_cast<double>(sim.statistics().steps - steps0) / std::max(wall, 1e-9);
         const double simRate = (sim.time() - sampleTime(k0)) / std::max(wall, 1e-9);
-        std::fprintf(stderr, "rotorsim run: t = %.4f / %.4f s, rotor %.0f Hz, %.0f steps/s, ETA %.0f s\n", done,
-                     tEnd - t0, sample.rotorSpeed, rate, (tEnd - sim.time()) / std::max(simRate, 1e-12));
+        std::fprintf(stderr, "rotorsim run: t = %.4f / %.4f s, rotor %.0f Hz, %.0f steps/s, ETA %.0f s%s%s\n", done,
+                     tEnd - t0, sample.rotorSpeed, rate, (tEnd - sim.time()) / std::max(simRate, 1e-12),
+                     video ? " | " : "", video ? video->progress().c_str() : "");
       }
     }
   } catch (const IntegrationError& e) {
@@ -184,6 +200,18 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
     exitCode = 1;
   }
   std::signal(SIGINT, previous);
+  std::string videoNote;
+  if (video) {
+    // The frames so far are a playable file whatever happened (issue 7).
+    try {
+      if (exitCode == 0) video->finish();
+      else video->abort(status);
+    } catch (const std::exception& e) {
+      videoNote = fmt::format(" (video stopped: {})", e.what());
+    }
+    videoNote = fmt::format("; video {} with {} of {} frames{}", video->target(), video->framesDone(),
+                            video->framesTotal(), videoNote);
+  }
   writer->finish(status, lastGood);
   writer.reset();  // closes run.h5
   const double wall = seconds(wall0, Clock::now());
@@ -218,12 +246,13 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
                                        {"at_speed_Hz", fMin[f].speed}};
   j["files"] = {runFile, csvPath};
   if (o.resume) j["resumed"] = true;
+  if (video) j["video"] = {{"file", video->target()}, {"frames", video->framesDone()}, {"frames_planned", video->framesTotal()}};
   std::ofstream(std::filesystem::path(o.out) / "summary.json") << j.dump(2) << "\n";
   if (o.progress)
-    std::fprintf(stderr, "rotorsim run: %s after %.1f s wall, %ld steps (%ld rejected), %.1f film solves per step; wrote %s, %s, %s\n",
+    std::fprintf(stderr, "rotorsim run: %s after %.1f s wall, %ld steps (%ld rejected), %.1f film solves per step; wrote %s, %s, %s%s\n",
                  status.c_str(), wall, st.steps, st.rejectedSteps,
                  st.steps > 0 ? double(filmSolves) / double(st.steps) : 0.0, runFile.c_str(),
-                 csvPath.c_str(), (std::filesystem::path(o.out) / "summary.json").c_str());
+                 csvPath.c_str(), (std::filesystem::path(o.out) / "summary.json").c_str(), videoNote.c_str());
   return {status, exitCode, runFile};
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "app/video/VideoOptions.h"
 #include "core/film/FilmSpec.h"
 #include "core/runup/RunUpSimulation.h"
 
@@ -23,9 +24,12 @@ struct RunJobOptions {
   bool resume = false;                     // continue out/run.h5 from its last checkpoint
   int threads = 2;                         // threads for the films (1 = no worker)
   bool progress = true;                    // progress lines on stderr
+  std::optional<double> fieldInterval;     // overrides [runup] field_interval_ms [s]
+  const VideoOptions* video = nullptr;     // the run-up video as a by-product (app/RunUpVideo.h)
+  int videoRenderDelayMs = 0;              // tests: an artificially slow renderer
   // Called after each sample with the simulation at that instant (video frames, tests);
   // the sample index counts from the start of the run.
-  std::function<void(const RunUpSimulation&, long sample)> onSample;
+  std::function<void(const RunUpSimulation&, const RunSample&, long sample)> onSample;
 };
 
 struct RunJobResult {

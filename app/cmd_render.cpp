@@ -10,6 +10,7 @@
 #include <string>
 
 #include "app/Commands.h"
+#include "app/video/VideoOptions.h"
 #include "core/InputError.h"
 #include "core/io/RunFile.h"
 #include "render/DashboardFigure.h"
@@ -111,7 +112,48 @@ std::string runFilePath(const std::string& input) {
   return std::filesystem::is_directory(input, ec) ? (std::filesystem::path(input) / "run.h5").string() : input;
 }
 
+// `render --input DIR --video OUT.mp4`: the run-up video from a recorded run. Each frame is
+// drawn from the run at its instant (field snapshots: the nearest recorded; record them at the
+// frame interval with `run --fields-every`), through the same pipeline as `run --video`.
+int runRenderVideo(const RenderOptions& o, VideoOptions v) {
+  if (o.input.empty()) throw InputError("render: --video / --frames need --input DIR (a recorded run)");
+  v.size = o.size.empty() ? "1920x1080" : o.size;
+  v.figure = o.figure.empty() ? "dashboard" : o.figure;
+  VideoSettings vs = checkVideoOptions(v);
+  vs.encoder.threads = 0;  // nothing else runs: let x264 use every core
+  RunInput in;
+  in.path = runFilePath(o.input);
+  in.run = readRunFile(in.path);
+  const RunTimeseries& ts = in.run.series;
+  if (ts.samples < 2) throw InputError(in.path + ": fewer than two samples recorded");
+  const double t0 = ts.time.front();
+  const FrameTimes frames = placeFrames(vs.placement, t0, ts.time.back() - t0);
+  const auto& names = in.run.layout.dofNames;
+  const std::string dof =
+      !o.dof.empty() ? o.dof : (std::find(names.begin(), names.end(), "S2.x") != names.end() ? "S2.x" : names.front());
+  const Waterfall full = waterfallFromRun(in.run, in.path, dof);
+  DashboardRunOptions ro;
+  ro.film = o.film;
+  ro.sensorDof = dof;
+  ro.revolutions = o.revolutions;
+  ro.fullWaterfall = &full;
+  VideoPipeline pipeline(makeFrameSink(v, vs), videoPipelineOptions(vs));
+  for (long k = 0; k < frames.count; ++k) {
+    FrameSnapshot f;
+    f.data = dashboardFromRun(in.run, in.path, frames.at(k), ro);
+    f.startSpeed = ts.rotorSpeed.front();
+    f.endSpeed = ts.rotorSpeed.back();
+    f.figure = vs.figure;
+    pipeline.push(std::move(f));
+  }
+  pipeline.finish();
+  std::printf("wrote %s: %ld frames at %d fps, %dx%d, from %s\n", pipeline.sink().target().c_str(),
+              pipeline.progress().encoded, vs.placement.fps, vs.width, vs.height, in.path.c_str());
+  return 0;
+}
+
 int runRender(const RenderOptions& o) {
+  if (o.figure.empty()) throw InputError("render: --figure is required: one of " + allowedFigures());
   const auto& names = figureNames();
   if (std::find(names.begin(), names.end(), o.figure) == names.end())
     throw InputError("render: --figure = " + o.figure + ": must be one of " + allowedFigures());
@@ -177,8 +219,8 @@ int runRender(const RenderOptions& o) {
 void registerRenderCommand(CLI::App& app, CommandAction& run) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* c = app.add_subcommand("render", "Draw one figure to a PNG file, off-screen (no display needed)");
-  c->add_option("--figure", o->figure, "Figure: " + allowedFigures())->required();
-  c->add_option("--out", o->out, "Output PNG file")->required();
+  c->add_option("--figure", o->figure, "Figure: " + allowedFigures() + " (with --video: dashboard, field or orbit)");
+  c->add_option("--out", o->out, "Output PNG file");
   c->add_option("--input", o->input,
                 "Recorded run: DIR (reads DIR/run.h5) or the .h5 file; without it the figure is drawn from "
                 "synthetic closed-form data");
@@ -197,7 +239,11 @@ void registerRenderCommand(CLI::App& app, CommandAction& run) {
                 "Degree of freedom whose spectrum spectrogram/waterfall/dashboard show (default: first; dashboard S2.x)");
   c->add_flag("--log-amplitude", o->logAmplitude, "Spectrogram/waterfall: log10 of the amplitude");
   c->add_flag("--gauge", o->gauge, "Field: gauge pressure p - p_amb on a diverging colour map");
-  c->callback([o, &run] { run = [o] { return runRender(*o); }; });
+  auto video = std::make_shared<VideoOptions>();
+  addVideoOptions(*c, *video, false);
+  c->callback([o, video, &run] {
+    run = [o, video] { return video->wanted() ? runRenderVideo(*o, *video) : runRender(*o); };
+  });
 }
 
 }  // namespace rotorsim::app

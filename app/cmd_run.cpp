@@ -3,6 +3,7 @@
 
 #include "app/Commands.h"
 #include "app/RunUpJob.h"
+#include "app/video/VideoOptions.h"
 #include "core/InputError.h"
 
 namespace rotorsim::app {
@@ -10,8 +11,9 @@ namespace rotorsim::app {
 void registerRunCommand(CLI::App& app, CommandAction& run) {
   struct Options {
     std::string config, model, out = "run", resume;
-    double duration = 0.0;
-    int threads = 2;
+    double duration = 0.0, fieldsEvery = 0.0;
+    VideoOptions video;
+    int threads = 2, videoDelay = 0;
     bool quiet = false;
   };
   auto o = std::make_shared<Options>();
@@ -27,6 +29,12 @@ void registerRunCommand(CLI::App& app, CommandAction& run) {
   c->add_option("--resume", o->resume, "Continue the run in this folder from its last checkpoint");
   c->add_option("--threads", o->threads, "Threads for the films of the bearings [-]")->capture_default_str();
   c->add_flag("--quiet", o->quiet, "No progress lines on stderr");
+  c->add_option("--fields-every", o->fieldsEvery,
+                "Interval of the p, F, h field snapshots in run.h5 [ms] (default: [runup] field_interval_ms, 25)");
+  addVideoOptions(*c, o->video);
+  c->add_option("--video-test-delay-ms", o->videoDelay,
+                "For tests: slow the video's render thread down by this much per frame [ms]")
+      ->check(CLI::Range(0, 10000));
   c->callback([o, c, &run] {
     run = [o, c] {
       RunJobOptions j;
@@ -43,6 +51,9 @@ void registerRunCommand(CLI::App& app, CommandAction& run) {
       j.resume = !o->resume.empty();
       j.threads = o->threads;
       j.progress = !o->quiet;
+      if (c->count("--fields-every")) j.fieldInterval = o->fieldsEvery * 1e-3;
+      j.video = &o->video;
+      j.videoRenderDelayMs = o->videoDelay;
       return runRunUpJob(j).exitCode;
     };
   });

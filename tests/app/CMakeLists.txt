@@ -143,3 +143,12 @@ set_tests_properties(cli.study_report.synthetic PROPERTIES FIXTURES_REQUIRED syn
 add_test(NAME cli.study_report.table5_rows COMMAND sh -c
   "grep -E '^\\| 2nd oil whip \\[Hz\\] \\| 1383–2633 \\| 1329–2368 \\| 1303–2511 \\| 13[0-9][0-9]–23[0-9][0-9] \\| 1[23][0-9][0-9]–2[45][0-9][0-9] \\|' ${CMAKE_CURRENT_BINARY_DIR}/study/table5.md")
 set_tests_properties(cli.study_report.table5_rows PROPERTIES FIXTURES_REQUIRED study_report)
+
+# rotorsim run --video / render --video (issue 7): ffprobe on the videos, back-pressure,
+# the data files unchanged by the video, Ctrl-C.
+find_program(FFPROBE_EXECUTABLE ffprobe REQUIRED)  # Debian's ffmpeg (setup.sh)
+add_test(NAME cli.run.video_ffprobe_backpressure_ctrl_c
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/video_checks.sh ${ROTORSIM} ${FFPROBE_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/video_checks)
+set_tests_properties(cli.run.video_ffprobe_backpressure_ctrl_c PROPERTIES TIMEOUT 300)
+rotorsim_cli_test(run.video_odd_size 2 "--size 641x360: width and height must be even" run --duration 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --video ${CMAKE_CURRENT_BINARY_DIR}/odd.mp4 --size 641x360)
+rotorsim_cli_test(run.video_resume 2 "--resume with --video" run --resume ${CMAKE_CURRENT_BINARY_DIR}/run_checks/a --video ${CMAKE_CURRENT_BINARY_DIR}/x.mp4)

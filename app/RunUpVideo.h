@@ -1,0 +1,46 @@
+#pragma once
+// The run-up video made while the run-up runs (issue 7): the simulation thread calls
+// onSample() after every recorded sample; at each frame instant of simulated time (the first
+// sample at or after it) it copies what the frame shows into a FrameSnapshot, plain data,
+// and pushes it into the VideoPipeline's bounded queue, where the render thread draws and
+// encodes it. A full queue makes the simulation wait, so no frame is dropped and the video
+// does not depend on the machine's speed; the data files are the same as without video.
+#include <memory>
+#include <string>
+
+#include "app/video/VideoOptions.h"
+#include "core/io/RunFile.h"
+#include "core/runup/RunUpSimulation.h"
+
+namespace rotorsim::app {
+
+class RunUpVideo {
+ public:
+  // Frames over [t0, t0 + duration] of simulated time; startHz / endHz for the progress bar
+  // and the waterfall's fixed speed axis. Throws InputError for bad video options.
+  // renderDelayMs > 0 slows the render thread down by that much per frame (back-pressure tests).
+  RunUpVideo(const VideoOptions& options, const RunUpSimulation& sim, double t0, double duration, const std::string& model,
+             int renderDelayMs = 0);
+  ~RunUpVideo();
+
+  void onSample(const RunUpSimulation& sim, const RunSample& sample);
+  void finish();                           // drains the queue, finalises the file
+  void abort(const std::string& reason);   // the frames so far stay a playable file
+  std::string progress() const;            // for the stderr progress line
+  std::string target() const;
+  long framesTotal() const { return frames_.count; }
+  long framesDone() const;
+
+ private:
+  DashboardData snapshot(const RunUpSimulation& sim, const RunSample& sample);
+
+  VideoSettings settings_;
+  FrameTimes frames_;
+  std::unique_ptr<VideoPipeline> pipeline_;
+  RunData record_;    // every sample so far, in memory (orbits and waterfall of the frames)
+  long next_ = 0;     // next frame
+  double startHz_ = 0, endHz_ = 0, amplitudeMax_ = 0;
+  std::string model_;
+};
+
+}  // namespace rotorsim::app
