@@ -8,6 +8,7 @@
 #include "app/Commands.h"
 #include "app/RunUpJob.h"
 #include "app/StudyReport.h"
+#include "app/video/VideoOptions.h"
 #include "core/InputError.h"
 
 namespace rotorsim::app {
@@ -17,6 +18,7 @@ void registerStudyCommand(CLI::App& app, CommandAction& run) {
     std::string config, out = "study";
     double duration = 0.0;
     int threads = 2;
+    VideoOptions video;
   };
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand(
@@ -26,9 +28,11 @@ void registerStudyCommand(CLI::App& app, CommandAction& run) {
   c->add_option("--out", o->out, "Output folder (runs in DIR/half-sommerfeld and DIR/two-phase)")->capture_default_str();
   c->add_option("--duration", o->duration, "Simulated time of each run [s] (default: the whole profile)");
   c->add_option("--threads", o->threads, "Threads for the films [-]")->capture_default_str();
+  addVideoOptions(*c, o->video);  // the two-phase run's video
   c->callback([o, c, &run] {
     run = [o, c] {
       const std::filesystem::path out(o->out);
+      if (o->video.wanted()) checkVideoOptions(o->video);  // bad video options: exit 2 before any run
       std::string dirs[2];
       const CavitationModel models[2] = {CavitationModel::HalfSommerfeld, CavitationModel::TwoPhase};
       for (int k = 0; k < 2; ++k) {
@@ -38,6 +42,7 @@ void registerStudyCommand(CLI::App& app, CommandAction& run) {
         if (c->count("--duration")) j.duration = o->duration;
         j.out = dirs[k] = (out / cavitationModelName(models[k])).string();
         j.threads = o->threads;
+        if (models[k] == CavitationModel::TwoPhase) j.video = &o->video;
         const RunJobResult r = runRunUpJob(j);
         if (r.exitCode != 0) {
           std::fprintf(stderr, "rotorsim study: the %s run stopped (%s); no table\n", cavitationModelName(models[k]),
@@ -46,7 +51,11 @@ void registerStudyCommand(CLI::App& app, CommandAction& run) {
         }
       }
       writeStudyReport(dirs[0], dirs[1], o->out);
-      std::printf("study: Table 5 in %s and %s\n", (out / "table5.md").c_str(), (out / "table5.json").c_str());
+      std::printf("study: Table 5 in %s and %s; figures and both runs in %s\n", (out / "table5.md").c_str(),
+                  (out / "table5.json").c_str(), out.c_str());
+      if (o->video.wanted())
+        std::printf("study: the two-phase run-up video is %s\n",
+                    (o->video.video.empty() ? o->video.frames : o->video.video).c_str());
       return 0;
     };
   });
