@@ -478,6 +478,13 @@ void ReynoldsSolver::setOperatingConditions(double viscosity, double temperature
   m.setConditionConstants();
 }
 
+void ReynoldsSolver::setHolePressure(double pressure) {
+  if (!(pressure >= 0.0) || !std::isfinite(pressure)) throw std::invalid_argument("film hole pressure must be >= 0 (absolute)");
+  Impl& m = *impl_;
+  for (SupplyHoles& h : m.spec.supply.holes) h.pressure = pressure;
+  m.supplyPressureSpan = std::max(m.supplyPressureSpan, std::abs(pressure - m.spec.ambientPressure));
+}
+
 int ReynoldsSolver::stateSize() const { return 2 * impl_->grid.solverCells(); }
 
 void ReynoldsSolver::saveState(double* out) const {

@@ -33,6 +33,8 @@ class ReynoldsSolver {
   // Oil and gap at the current operating point (run-up: viscosity and clearance follow the
   // temperature table, MODEL.md §4). Takes effect from the next solve; the history stays.
   void setOperatingConditions(double viscosity, double temperature, double clearance);
+  // Pressure at the mouths of the spec's supply holes [Pa, absolute], from the next solve on.
+  void setHolePressure(double pressure);
 
   // Everything a later step depends on (the previous lubricant fraction and Newton's warm
   // start), for a checkpoint: a solver restored from it continues bit for bit.

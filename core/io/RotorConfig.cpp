@@ -406,6 +406,7 @@ void readRunUp(const std::string& file, const toml::table& root, TableReader& to
     s.innerCellsAxial = r.integer("inner_cells_axial", 2, 1024, s.innerCellsAxial);
     s.outerCellsCircumferential = r.integer("outer_cells_circumferential", 16, 4096, s.outerCellsCircumferential);
     s.outerCellsAxial = r.integer("outer_cells_axial", 2, 1024, s.outerCellsAxial);
+    s.centrifugalHolePressure = r.string("centrifugal_hole_pressure", {"on", "off"}, "off") == "on";
     s.filmStepTolerance = r.number("film_step_tolerance", "-", {1e-12, 1e-3, false, false}, s.filmStepTolerance);
     s.temperatureTable = r.name("temperature_table", "");
     s.integrator = r.string("integrator", {"ros2", "cvode"}, s.integrator);

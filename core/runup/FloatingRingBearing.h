@@ -43,6 +43,8 @@ class FloatingRingBearing {
   // Viscosity [Pa s], temperature [K] and clearance [m] of each film (MODEL.md §4).
   void setOperatingConditions(double innerViscosity, double innerTemperature, double innerClearance,
                               double outerViscosity, double outerTemperature, double outerClearance);
+  // Pressure at the inner film's hole mouths [Pa, absolute] (the centrifugal option).
+  void setInnerHolePressure(double pressure) { inner_.setHolePressure(pressure); }
   // The films' histories for a checkpoint (inner, then outer).
   int stateSize() const { return inner_.stateSize() + outer_.stateSize(); }
   void saveState(double* out) const;

@@ -23,6 +23,10 @@ struct RunUpSettings {
   // coarser (inner 64 x 16, outer 32 x 8), measured in README "Run-up speed and accuracy".
   int innerCellsCircumferential = 64, innerCellsAxial = 16;
   int outerCellsCircumferential = 32, outerCellsAxial = 8;
+  // The inner film's hole mouths at the supply pressure less the centrifugal head of the oil
+  // turning with the ring in its radial holes (MODEL.md §2, an option; see
+  // centrifugalHolePressure in RunUpSystem.h).
+  bool centrifugalHolePressure = false;
   // Newton tolerance of the films' transient steps (FilmSpec::stepTolerance, scaled residual).
   double filmStepTolerance = 1e-6;
 

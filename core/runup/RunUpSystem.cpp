@@ -34,6 +34,12 @@ void limitEccentricity(Vec2& inner, Vec2 outer, double clearance) {
 }
 }  // namespace
 
+double centrifugalHolePressure(double supplyPressure, double ambientPressure, double density, double spin,
+                               double outerRadius, double innerRadius) {
+  const double p = supplyPressure - 0.5 * density * spin * spin * (outerRadius * outerRadius - innerRadius * innerRadius);
+  return std::max(p, ambientPressure);
+}
+
 RunUpSystem::RunUpSystem(const RotorModel& model, const ReducedRotor& reduced, const RunUpProfile& profile,
                          const RunUpSettings& settings, const TemperatureTable& table, ParallelFor* parallel)
     : model_(model), reduced_(reduced), profile_(profile), settings_(settings), table_(table),
@@ -72,6 +78,9 @@ RunUpSystem::RunUpSystem(const RotorModel& model, const ReducedRotor& reduced, c
     b.ringInertia = ringPolarInertia(st);
     b.journalRadius = 0.5 * st.journalDiameter;
     b.ringOuterRadius = 0.5 * st.film.ringOuterDiameter;
+    b.ringBoreRadius = b.journalRadius + st.film.innerClearance;
+    b.supplyPressure = st.film.ambientPressure + st.film.supplyPressure;
+    b.ambientPressure = st.film.ambientPressure;
     b.thermal.innerClearance0 = st.film.innerClearance;
     b.thermal.outerClearance0 = st.film.outerClearance;
     b.thermal.shaftRadius = b.journalRadius;
@@ -370,23 +379,28 @@ void RunUpSystem::onAccepted(double t, std::span<const double> y, double dt) {
   }
   acceptedTime_ = t;
   std::copy(y.begin(), y.end(), acceptedState_.begin());
-  updateConditions(t);
+  updateConditions(t, y);
 }
 
-void RunUpSystem::updateConditions(double t) {
+void RunUpSystem::updateConditions(double t, std::span<const double> y) {
   const double hz = profile_.speed(t) / (2 * std::numbers::pi);
-  for (Bearing& b : bearings_) {
+  for (int k = 0; k < bearingCount(); ++k) {
+    Bearing& b = bearings_[k];
     b.conditions = operatingPointAt(oil_, table_, b.thermal, hz);
     b.films->setOperatingConditions(b.conditions.inner.dynamicViscosity, b.conditions.inner.temperature,
                                     b.conditions.inner.clearance, b.conditions.outer.dynamicViscosity,
                                     b.conditions.outer.temperature, b.conditions.outer.clearance);
+    if (settings_.centrifugalHolePressure && !y.empty())
+      b.films->setInnerHolePressure(centrifugalHolePressure(b.supplyPressure, b.ambientPressure,
+                                                            b.conditions.outer.density, y[ringOffset(k) + 4],
+                                                            b.ringOuterRadius, b.ringBoreRadius));
   }
 }
 
 std::vector<double> RunUpSystem::initialState(double t0) {
   std::vector<double> y(dimension_, 0.0);
   const double omega = profile_.speed(t0);
-  updateConditions(t0);
+  updateConditions(t0, {});
   const int r = reducedSize_;
   // Journal and ring positions and the ring speed from the stations' static equilibria.
   int k = 0;
@@ -430,6 +444,7 @@ std::vector<double> RunUpSystem::initialState(double t0) {
     for (int a = 0; a < nf; ++a) boundary[freeIdx[a]] = etaF[a];
   }
   for (int i = 0; i < r; ++i) y[i] = boundary[i];
+  updateConditions(t0, y);  // the holes' pressure at the equilibrium ring speeds
   solveBearings(t0, y, 0.0, Solve::Stationary, true);
   acceptedTime_ = t0;
   acceptedState_ = y;
@@ -487,7 +502,7 @@ void RunUpSystem::restoreState(double t, std::span<const double> y, std::span<co
   for (int k = 0; k < dimension_; ++k) acceptedState_[k] = next();
   if (acceptedTime_ != t || !std::equal(y.begin(), y.end(), acceptedState_.begin()))
     throw InputError("run-up checkpoint: its state does not match its integrator state");
-  updateConditions(t);
+  updateConditions(t, y);
   for (Bearing& b : bearings_) {
     if (i + b.films->stateSize() > s.size()) throw InputError("run-up checkpoint: too short for this configuration");
     b.films->restoreState(s.data() + i);

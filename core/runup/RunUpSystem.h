@@ -43,6 +43,14 @@ struct FilmChannels {
   bool converged = true;
 };
 
+// Pressure at the inner end of a radial hole through a ring turning at w [rad/s], fed at
+// supplyPressure [Pa, absolute] at the outer radius Ro and opening at the bore radius Ri:
+// Bernoulli in the rotating frame with the through-flow's dynamic head neglected (the hole
+// flow is slow), p(r) - rho w^2 r^2 / 2 = const, so p_i = p_s - rho w^2 (Ro^2 - Ri^2) / 2.
+// Not below ambientPressure: a hole cannot pull the film below ambient, it runs part-empty.
+double centrifugalHolePressure(double supplyPressure, double ambientPressure, double density, double spin,
+                               double outerRadius, double innerRadius);
+
 class RunUpSystem : public OdeSystem {
  public:
   // The model's floating-ring stations become bearings; rigid and linear supports are in
@@ -100,7 +108,8 @@ class RunUpSystem : public OdeSystem {
     std::string name;
     int journalX = -1, journalY = -1;  // eta coordinates of the journal
     double ringMass = 0.0, ringInertia = 0.0;
-    double journalRadius = 0.0, ringOuterRadius = 0.0;
+    double journalRadius = 0.0, ringOuterRadius = 0.0, ringBoreRadius = 0.0;
+    double supplyPressure = 0.0, ambientPressure = 0.0;  // absolute [Pa]
     ClearanceSpec thermal;
     ContactParameters innerContact, outerContact;
     std::unique_ptr<FloatingRingBearing> films;
@@ -113,7 +122,7 @@ class RunUpSystem : public OdeSystem {
 
   void motions(int b, double t, std::span<const double> y, BodyMotion& journal, BodyMotion& ring) const;
   bool evaluateBearing(int b, double t, std::span<const double> y, double dt, Solve how, Evaluation& out);
-  void updateConditions(double t);
+  void updateConditions(double t, std::span<const double> y);
   void assemble(double t, std::span<const double> y, std::span<double> ydot) const;
   void solveBearings(double t, std::span<const double> y, double dt, Solve how, bool accepted);
 

@@ -157,3 +157,41 @@ TEST(RunUpSimulation, RingSpeedRatioWithinThePetroffBandAndDeterministic) {
 
 }  // namespace
 }  // namespace rotorsim
+
+namespace rotorsim {
+namespace {
+
+// The centrifugal option (MODEL.md §2): the hole mouths of the inner film hold the supply
+// pressure less rho w^2 (Ro^2 - Ri^2) / 2. Closed form by hand for the paper's ring at
+// w_R = 3770 rad/s (0.2 of 3000 Hz): Ro = 6.465 mm, Ri = 3.7585 mm, rho = 800 kg/m^3:
+// 0.5 * 800 * 3770^2 * (6.465^2 - 3.7585^2) e-6 = 157.3 kPa.
+TEST(RunUpSystem, CentrifugalHolePressureIsTheRotatingBernoulliHead) {
+  const double p = centrifugalHolePressure(3.01e5, 1.01e5, 800.0, 3770.0, 6.465e-3, 3.7585e-3);
+  EXPECT_NEAR(3.01e5 - p, 157.3e3, 0.1e3);
+  EXPECT_DOUBLE_EQ(centrifugalHolePressure(3.01e5, 1.01e5, 800.0, 1e4, 6.465e-3, 3.7585e-3), 1.01e5);  // part-empty
+}
+
+TEST(RunUpSimulation, CentrifugalOptionLowersTheInnerFilmsHolePressure) {
+  RotorConfig cfg = defaultRotorConfig();
+  cfg.runUp.centrifugalHolePressure = true;
+  RunUpSimulation sim(cfg, defaultTemperatureTable());
+  sim.start();
+  sim.advanceTo(1e-3);
+  const FilmResult& f = sim.filmFields(0);  // B1 inner film
+  const FloatingRingBearing& b = sim.system().bearing(0);
+  const BearingOperatingPoint& op = sim.system().operatingPoint(0);
+  RunSample s = RunSample::sizedFor(sim.layout());
+  sim.fillSample(s);
+  const double w = 2 * pi * s.ringSpeed[0];
+  const double ro = b.outerSpec().radius, ri = b.innerSpec().radius + 8.5e-6;  // ring bore: R_journal + c_i (Table 3)
+  const double want = centrifugalHolePressure(1.01e5 + 2e5, 1.01e5, op.outer.density, w, ro, ri);
+  double held = 0.0;
+  for (std::size_t c = 0; c < f.pressure.size(); ++c)
+    if (f.supplyCell[c]) held = std::max(held, f.pressure[c]);
+  // Hole cells hold the mouth pressure (the ring speed is the one of the step before).
+  EXPECT_NEAR(held, want, 2e-3 * want);
+  EXPECT_LT(want, 3.01e5 - 1e3);  // and it is below the supply pressure
+}
+
+}  // namespace
+}  // namespace rotorsim
