@@ -1,6 +1,7 @@
 #include "core/post/Table5.h"
 
 #include <algorithm>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -123,6 +124,9 @@ Table5 buildTable5(const RunUpAnalysis& hs, const std::string& hsSource, const R
   t.bearingSensor = bearingSensor;
   t.columns = paperTable5Columns();
   t.columns.push_back(table5Column(hs, "Half-Sommerfeld (rotorsim)", hsSource, diskSensor, bearingSensor));
+  // Half-Sommerfeld has no lubricant fraction (F = 1 by definition): no F_min, as in the paper.
+  Table5Column& h = t.columns.back();
+  h.fMinInner = h.fMinOuter = h.fMinInnerSpeed = h.fMinOuterSpeed = std::numeric_limits<double>::quiet_NaN();
   t.columns.push_back(table5Column(tp, "Two-phase (rotorsim)", tpSource, diskSensor, bearingSensor));
   const auto& w = sensorOf(tp, diskSensor).waterfall.window;
   const auto& p = tp.params.whip;
