@@ -54,6 +54,7 @@ RunUpSystem::RunUpSystem(const RotorModel& model, const ReducedRotor& reduced, c
   fullForce_.setZero(model.dofCount);
   reducedForce_.setZero(reducedSize_);
   acceleration_.setZero(reducedSize_);
+  gyroscopicWork_.setZero(reducedSize_);
 
   const double omegaMin = std::min(profile.speed(profile.startTime()), profile.speed(profile.endTime()));
   const double omegaMax = std::max(profile.speed(profile.startTime()), profile.speed(profile.endTime()));
@@ -264,7 +265,8 @@ void RunUpSystem::assemble(double t, std::span<const double> y, std::span<double
   acceleration_.noalias() = minv_ * reducedForce_;
   acceleration_.noalias() -= minvK_ * eta;
   acceleration_.noalias() -= minvC_ * etaDot;
-  acceleration_.noalias() -= omega * (minvG_ * etaDot);
+  gyroscopicWork_.noalias() = minvG_ * etaDot;  // into a work vector: no temporary per call
+  acceleration_.noalias() -= omega * gyroscopicWork_;
   for (int i = 0; i < r; ++i) {
     ydot[i] = etaDot[i];
     ydot[r + i] = acceleration_[i];

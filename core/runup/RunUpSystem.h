@@ -139,7 +139,7 @@ class RunUpSystem : public OdeSystem {
   Eigen::VectorXd gravity_;                      // T^t f_g
   std::vector<Bearing> bearings_;
   // Work (sized once): full-model force, reduced force and acceleration.
-  mutable Eigen::VectorXd fullForce_, reducedForce_, acceleration_;
+  mutable Eigen::VectorXd fullForce_, reducedForce_, acceleration_, gyroscopicWork_;
   std::vector<double> perturbed_;  // a state with one component moved (Jacobian)
   double acceptedTime_ = 0.0;
   std::vector<double> acceptedState_;
