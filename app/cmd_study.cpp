@@ -32,6 +32,9 @@ void registerStudyCommand(CLI::App& app, CommandAction& run) {
   c->callback([o, c, &run] {
     run = [o, c] {
       const std::filesystem::path out(o->out);
+      std::error_code ec;
+      std::filesystem::create_directories(out, ec);  // the video may go inside it (study/runup.mp4)
+      if (ec) throw InputError(fmt::format("study: --out = {}: cannot create this folder", o->out));
       if (o->video.wanted()) checkVideoOptions(o->video);  // bad video options: exit 2 before any run
       std::string dirs[2];
       const CavitationModel models[2] = {CavitationModel::HalfSommerfeld, CavitationModel::TwoPhase};

@@ -152,3 +152,6 @@ add_test(NAME cli.run.video_ffprobe_backpressure_ctrl_c
 set_tests_properties(cli.run.video_ffprobe_backpressure_ctrl_c PROPERTIES TIMEOUT 300)
 rotorsim_cli_test(run.video_odd_size 2 "--size 641x360: width and height must be even" run --duration 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/run_bad --video ${CMAKE_CURRENT_BINARY_DIR}/odd.mp4 --size 641x360)
 rotorsim_cli_test(run.video_resume 2 "--resume with --video" run --resume ${CMAKE_CURRENT_BINARY_DIR}/run_checks/a --video ${CMAKE_CURRENT_BINARY_DIR}/x.mp4)
+# The main job's form, short: both models 50 ms, the video inside the study's own, not yet
+# existing, folder.
+rotorsim_cli_test(study.short_with_video_inside_new_out 0 "the two-phase run-up video is .*study_new/runup.mp4" study --out ${CMAKE_CURRENT_BINARY_DIR}/study_new --video ${CMAKE_CURRENT_BINARY_DIR}/study_new/runup.mp4 --size 640x360 --duration 0.05)
