@@ -1,8 +1,19 @@
 #include "core/runup/FloatingRingBearing.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace rotorsim {
+
+namespace {
+// The inner body's centre moved towards the outer's so that |e| <= kMaxFilmEccentricity c.
+Vec2 limitedPosition(Vec2 inner, Vec2 outer, double clearance) {
+  const double ex = inner.x - outer.x, ey = inner.y - outer.y;
+  const double r = std::hypot(ex, ey), rMax = kMaxFilmEccentricity * clearance;
+  if (r <= rMax) return inner;
+  return {outer.x + ex * rMax / r, outer.y + ey * rMax / r};
+}
+}  // namespace
 
 FloatingRingBearing::FloatingRingBearing(const FilmSpec& innerFilm, const FilmSpec& outerFilm,
                                          double ringMass, double ringPolarInertia, Vec2 gravity)
@@ -13,9 +24,9 @@ FloatingRingBearing::FloatingRingBearing(const FilmSpec& innerFilm, const FilmSp
 
 // Inner film: the journal is the inner body, the ring bore the outer one; the connecting
 // holes turn with the ring (FilmSpec of the inner film has them on the outer body).
-FilmKinematics FloatingRingBearing::innerKinematics(const BodyMotion& journal, const BodyMotion& ring) {
+FilmKinematics FloatingRingBearing::innerKinematics(const BodyMotion& journal, const BodyMotion& ring) const {
   FilmKinematics k;
-  k.innerPosition = journal.position;
+  k.innerPosition = limitedPosition(journal.position, ring.position, inner_.spec().clearance);
   k.innerVelocity = journal.velocity;
   k.innerSpin = journal.spin;
   k.innerAngle = journal.angle;
@@ -27,9 +38,9 @@ FilmKinematics FloatingRingBearing::innerKinematics(const BodyMotion& journal, c
 }
 
 // Outer film: the ring's outer surface inside the still housing.
-FilmKinematics FloatingRingBearing::outerKinematics(const BodyMotion& ring) {
+FilmKinematics FloatingRingBearing::outerKinematics(const BodyMotion& ring) const {
   FilmKinematics k;
-  k.innerPosition = ring.position;
+  k.innerPosition = limitedPosition(ring.position, {0.0, 0.0}, outer_.spec().clearance);
   k.innerVelocity = ring.velocity;
   k.innerSpin = ring.spin;
   k.innerAngle = ring.angle;

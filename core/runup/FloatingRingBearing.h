@@ -6,6 +6,11 @@
 //   m_R r''_R = F_inner->ring + F_outer->ring + m_R g
 //   J_R w'_R  = M_inner->ring + M_outer->ring    (the inner film drives, the outer brakes)
 // and the inner film's force on the journal. The housing is still, its centre the origin.
+//
+// A film is solved at an eccentricity of at most kMaxFilmEccentricity of its clearance: the
+// film equations have no solution at h <= 0, and a run-up must not stop there (the contact
+// law, core/runup/ContactLaw.h, carries the load beyond; it starts at h_min = sigma, about
+// 0.95 c_i). The films then see the gap of the limited eccentricity.
 #include "core/film/ReynoldsSolver.h"
 
 namespace rotorsim {
@@ -24,6 +29,8 @@ struct FloatingRingLoads {
   double ringSpinAcceleration = 0.0;  // torqueOnRing / J_R [rad/s^2]
   bool converged = false;        // both films' Newton iterations
 };
+
+inline constexpr double kMaxFilmEccentricity = 0.995;
 
 class FloatingRingBearing {
  public:
@@ -61,8 +68,8 @@ class FloatingRingBearing {
 
  private:
   const FloatingRingLoads& collect();
-  static FilmKinematics innerKinematics(const BodyMotion& journal, const BodyMotion& ring);
-  static FilmKinematics outerKinematics(const BodyMotion& ring);
+  FilmKinematics innerKinematics(const BodyMotion& journal, const BodyMotion& ring) const;
+  FilmKinematics outerKinematics(const BodyMotion& ring) const;
 
   ReynoldsSolver inner_, outer_;
   double ringMass_, ringInertia_;

@@ -54,8 +54,6 @@ struct RunUpSettings {
   // twice the paper's top speed (the fixed-interface modes of the paper rotor are at
   // 1070, 3648, 4665, 5744, 15557 Hz).
   double reductionCutoffHz = 6000.0;
-  // Whether interior modes above 1.25 x the top speed enter the error test (RunUpSystem).
-  bool errorControlAboveBand = false;
 
   // Recording (run.h5): time series rate, field snapshot interval, checkpoint interval.
   double sampleRate = 10000.0;       // [Hz]: Nyquist 5 kHz > 1.25 x 3000 Hz

@@ -13,11 +13,6 @@
 namespace rotorsim {
 
 namespace {
-// Largest eccentricity a film is solved at, as a fraction of its clearance. Beyond it the
-// contact law (which starts at h_min = sigma, |e| ~ 0.95 c_i) carries the load and the film
-// sees the gap of this eccentricity: the film equations have no solution at h <= 0, and a
-// run-up must not stop there (issue 5).
-constexpr double kMaxFilmEccentricity = 0.995;
 // Finite-difference increments of the Jacobian's film columns: a fraction of the inner
 // clearance (positions), of c_i times the rotor speed (velocities), of the ring speed. Big
 // enough that the change in film force is ~1e3 times the film's Newton tolerance (1e-6).
@@ -26,12 +21,6 @@ constexpr double kPositionIncrement = 1e-3, kSpinIncrement = 1e-3;
 Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
 Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
 
-// The film solved at an eccentricity of at most kMaxFilmEccentricity (see above).
-void limitEccentricity(Vec2& inner, Vec2 outer, double clearance) {
-  const Vec2 e = inner - outer;
-  const double r = std::hypot(e.x, e.y), rMax = kMaxFilmEccentricity * clearance;
-  if (r > rMax) inner = {outer.x + e.x * rMax / r, outer.y + e.y * rMax / r};
-}
 }  // namespace
 
 double centrifugalHolePressure(double supplyPressure, double ambientPressure, double density, double spin,
@@ -56,8 +45,7 @@ RunUpSystem::RunUpSystem(const RotorModel& model, const ReducedRotor& reduced, c
   acceleration_.setZero(reducedSize_);
   gyroscopicWork_.setZero(reducedSize_);
 
-  const double omegaMin = std::min(profile.speed(profile.startTime()), profile.speed(profile.endTime()));
-  const double omegaMax = std::max(profile.speed(profile.startTime()), profile.speed(profile.endTime()));
+  const double omegaMin = profile.minSpeed(), omegaMax = profile.maxSpeed();
   requireCoverage(table_, omegaMin / (2 * std::numbers::pi), omegaMax / (2 * std::numbers::pi));
 
   for (const RotorBearingStation& st : model.bearings) {
@@ -98,7 +86,7 @@ RunUpSystem::RunUpSystem(const RotorModel& model, const ReducedRotor& reduced, c
     b.outerContact.stiffness = settings.contactStiffness > 0
                                    ? settings.contactStiffness
                                    : lineContactStiffness(steel.youngsModulus, steel.poissonRatio, st.film.outerLength);
-    b.conditions = operatingPointAt(oil_, table_, b.thermal, omegaMin / (2 * std::numbers::pi));
+    b.conditions = operatingPointAt(oil_, table_, b.thermal, profile.speed(profile.startTime()) / (2 * std::numbers::pi));
     FilmLinearisationOptions o;
     o.model = settings.model;
     o.innerTemperature = b.conditions.inner.temperature;
@@ -129,12 +117,10 @@ std::vector<double> RunUpSystem::absoluteTolerances(double tol) const {
   // edge) stay in the model but out of the error test: they respond quasi-statically to
   // what excites them in the band, and resolving their own ringing (kicked by the journals
   // at near-contact whirl) would set the step (measured: 2 us with, see README).
-  const double band = 1.25 * std::max(profile_.speed(profile_.startTime()), profile_.speed(profile_.endTime())) /
-                      (2 * std::numbers::pi);
+  const double band = 1.25 * profile_.maxSpeed() / (2 * std::numbers::pi);
   const int nb = static_cast<int>(reduced_.boundaryDofs.size());
-  if (settings_.errorControlAboveBand == false)
-    for (int m = 0; m < reduced_.modeCount; ++m)
-      if (reduced_.modeFrequencies[m] > band) a[nb + m] = a[reducedSize_ + nb + m] = 1e3;
+  for (int m = 0; m < reduced_.modeCount; ++m)
+    if (reduced_.modeFrequencies[m] > band) a[nb + m] = a[reducedSize_ + nb + m] = 1e3;
   for (int b = 0; b < bearingCount(); ++b) {
     const int o = ringOffset(b);
     a[o + 2] = a[o + 3] = 2e4 * tol;
@@ -163,7 +149,7 @@ bool RunUpSystem::evaluateBearing(int b, double t, std::span<const double> y, do
   motions(b, t, y, journal, ring);
   const double ci = br.conditions.inner.clearance, ca = br.conditions.outer.clearance;
 
-  // Contact on the true geometry, before the films' eccentricity limit.
+  // Contact on the true geometry (the films limit their eccentricity themselves).
   ContactInput ic;
   ic.eccentricity = {journal.position.x - ring.position.x, journal.position.y - ring.position.y};
   ic.eccentricityRate = {journal.velocity.x - ring.velocity.x, journal.velocity.y - ring.velocity.y};
@@ -180,22 +166,10 @@ bool RunUpSystem::evaluateBearing(int b, double t, std::span<const double> y, do
   oc.innerSpin = ring.spin;
   const ContactLoad outerContact = contactLoad(br.outerContact, oc);
 
-  BodyMotion ringForOuter = ring;
-  limitEccentricity(ringForOuter.position, {0.0, 0.0}, ca);
-  limitEccentricity(journal.position, ring.position, ci);
   const FloatingRingLoads* loads = nullptr;
   switch (how) {
     case Solve::Stationary: loads = &br.films->solveStationary(journal, ring); break;
-    case Solve::Step:
-      // The ring as the outer film sees it may be limited separately from the inner film.
-      loads = (ringForOuter.position.x == ring.position.x && ringForOuter.position.y == ring.position.y)
-                  ? &br.films->step(journal, ring, dt)
-                  : nullptr;
-      if (!loads) {
-        br.films->step(journal, ringForOuter, dt);         // outer film at the limited ring
-        loads = &br.films->stepInnerFilm(journal, ring, dt);  // inner film at the true ring
-      }
-      break;
+    case Solve::Step: loads = &br.films->step(journal, ring, dt); break;
     case Solve::InnerOnly: loads = &br.films->stepInnerFilm(journal, ring, dt); break;
   }
   const FilmResult& fi = br.films->innerFilm();
@@ -211,14 +185,14 @@ bool RunUpSystem::evaluateBearing(int b, double t, std::span<const double> y, do
   const FilmResult* r[2] = {&fi, &fo};
   const ContactLoad* c[2] = {&innerContact, &outerContact};
   const double clearance[2] = {ci, ca};
+  const double eccentricity[2] = {ic.eccentricity.norm(), oc.eccentricity.norm()};
   for (int k = 0; k < 2; ++k) {
     FilmChannels& f = out.film[k];
     f.force = r[k]->forceOnInner;
     f.torqueInner = r[k]->torqueOnInner;
     f.torqueOuter = r[k]->torqueOnOuter;
-    f.minGap = c[k]->inContact ? clearance[k] - std::hypot(k == 0 ? ic.eccentricity.x() : oc.eccentricity.x(),
-                                                           k == 0 ? ic.eccentricity.y() : oc.eccentricity.y())
-                               : r[k]->minGap;
+    // In contact the film sees a limited gap; the true one is c - |e| (<= sigma).
+    f.minGap = c[k]->inContact ? clearance[k] - eccentricity[k] : r[k]->minGap;
     f.maxPressure = r[k]->maxPressure;
     f.minFraction = r[k]->minFraction;
     f.clearance = clearance[k];
