@@ -7,6 +7,7 @@
 // f = u_D (Omega^2 cos phi + Omega' sin phi, Omega^2 sin phi - Omega' cos phi); it is evaluated
 // in closed form per linear piece (phi_k + Omega_k tau + a_k tau^2 / 2), so it carries no
 // quadrature error however long the run-up.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ class RunUpProfile {
   double speed(double t) const;         // Omega [rad/s]
   double acceleration(double t) const;  // dOmega/dt [rad/s^2]; right-sided at knots, 0 outside
   double angle(double t) const;         // integral_0^t Omega dt [rad]
+
+  // Lowest and highest speed of the whole profile [rad/s] (a table may peak between its ends).
+  double minSpeed() const { return *std::min_element(omega_.begin(), omega_.end()); }
+  double maxSpeed() const { return *std::max_element(omega_.begin(), omega_.end()); }
 
   double startTime() const { return time_.front(); }
   double endTime() const { return time_.back(); }
