@@ -38,21 +38,8 @@ void writeTimeseriesCsv(const std::string& runFile, const std::string& csvPath) 
   }
   TimeseriesCsvWriter csv(csvPath, run.layout, main);
   RunSample s = RunSample::sizedFor(run.layout);
-  const RunTimeseries& ts = run.series;
-  const std::size_t nd = run.layout.dofNames.size(), nr = run.layout.ringNames.size(), nf = run.layout.filmNames.size();
-  for (std::size_t k = 0; k < ts.samples; ++k) {
-    s.time = ts.time[k];
-    s.rotorSpeed = ts.rotorSpeed[k];
-    for (std::size_t c = 0; c < nd; ++c) s.dof[c] = ts.dof[k * nd + c];
-    for (std::size_t c = 0; c < nr; ++c) s.ringSpeed[c] = ts.ringSpeed[k * nr + c];
-    for (std::size_t c = 0; c < nf; ++c) {
-      s.filmForceX[c] = ts.filmForceX[k * nf + c];
-      s.filmForceY[c] = ts.filmForceY[k * nf + c];
-      s.minGap[c] = ts.minGap[k * nf + c];
-      s.maxPressure[c] = ts.maxPressure[k * nf + c];
-      s.minFraction[c] = ts.minFraction[k * nf + c];
-      s.contact[c] = ts.contact[k * nf + c];
-    }
+  for (std::size_t k = 0; k < run.series.samples; ++k) {
+    sampleAt(run.series, k, s);
     csv.append(s);
   }
   csv.flush();

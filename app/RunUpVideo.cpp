@@ -33,22 +33,7 @@ void RunUpVideo::finish() { pipeline_->finish(); }
 void RunUpVideo::abort(const std::string& reason) { pipeline_->abort(reason); }
 
 void RunUpVideo::onSample(const RunUpSimulation& sim, const RunSample& s) {
-  // The in-memory record, column layout as in run.h5 (RunTimeseries).
-  RunTimeseries& r = record_.series;
-  r.time.push_back(s.time);
-  r.rotorSpeed.push_back(s.rotorSpeed);
-  r.dof.insert(r.dof.end(), s.dof.begin(), s.dof.end());
-  r.ringSpeed.insert(r.ringSpeed.end(), s.ringSpeed.begin(), s.ringSpeed.end());
-  r.filmForceX.insert(r.filmForceX.end(), s.filmForceX.begin(), s.filmForceX.end());
-  r.filmForceY.insert(r.filmForceY.end(), s.filmForceY.begin(), s.filmForceY.end());
-  r.torqueInner.insert(r.torqueInner.end(), s.torqueInner.begin(), s.torqueInner.end());
-  r.torqueOuter.insert(r.torqueOuter.end(), s.torqueOuter.begin(), s.torqueOuter.end());
-  r.minGap.insert(r.minGap.end(), s.minGap.begin(), s.minGap.end());
-  r.maxPressure.insert(r.maxPressure.end(), s.maxPressure.begin(), s.maxPressure.end());
-  r.minFraction.insert(r.minFraction.end(), s.minFraction.begin(), s.minFraction.end());
-  r.contact.insert(r.contact.end(), s.contact.begin(), s.contact.end());
-  r.clearance.insert(r.clearance.end(), s.clearance.begin(), s.clearance.end());
-  ++r.samples;
+  appendSample(record_.series, s);  // the in-memory record, laid out as run.h5's
   // Frames whose instant this sample reaches (the first sample at or after it).
   while (next_ < frames_.count && s.time >= frames_.at(next_) - 1e-12) {
     FrameSnapshot f;
@@ -71,8 +56,7 @@ DashboardData RunUpVideo::snapshot(const RunUpSimulation& sim, const RunSample& 
   d.orbit.title = bearing + " orbits / clearance";
   // The waterfall so far, on the whole run's axes: speed from start to end, frequency up to
   // 1.25 x the top speed, amplitude up to the largest seen so far.
-  const auto& names = record_.layout.dofNames;
-  const std::string dof = std::find(names.begin(), names.end(), "S2.x") != names.end() ? "S2.x" : names.front();
+  const std::string dof = dashboardWaterfallDof(record_);
   try {
     const Waterfall w = waterfallFromRun(record_, "run", dof);
     d.waterfall = spectrumMapOf(w, dof);

@@ -769,6 +769,52 @@ CheckpointRead readCheckpoint(const std::string& path) {
   return out;
 }
 
+namespace {
+// Row k (of `columns` values) of a row-major array into out; empty arrays stay empty.
+template <class T>
+void copyRow(const std::vector<T>& table, std::size_t k, std::vector<T>& out) {
+  if (out.empty() || table.empty()) return;
+  std::copy_n(table.begin() + static_cast<long>(k * out.size()), out.size(), out.begin());
+}
+template <class T>
+void appendRow(std::vector<T>& table, const std::vector<T>& row) {
+  table.insert(table.end(), row.begin(), row.end());
+}
+}  // namespace
+
+void sampleAt(const RunTimeseries& t, std::size_t k, RunSample& s) {
+  s.time = t.time[k];
+  s.rotorSpeed = t.rotorSpeed[k];
+  copyRow(t.dof, k, s.dof);
+  copyRow(t.ringSpeed, k, s.ringSpeed);
+  copyRow(t.filmForceX, k, s.filmForceX);
+  copyRow(t.filmForceY, k, s.filmForceY);
+  copyRow(t.torqueInner, k, s.torqueInner);
+  copyRow(t.torqueOuter, k, s.torqueOuter);
+  copyRow(t.minGap, k, s.minGap);
+  copyRow(t.maxPressure, k, s.maxPressure);
+  copyRow(t.minFraction, k, s.minFraction);
+  copyRow(t.contact, k, s.contact);
+  copyRow(t.clearance, k, s.clearance);
+}
+
+void appendSample(RunTimeseries& t, const RunSample& s) {
+  t.time.push_back(s.time);
+  t.rotorSpeed.push_back(s.rotorSpeed);
+  appendRow(t.dof, s.dof);
+  appendRow(t.ringSpeed, s.ringSpeed);
+  appendRow(t.filmForceX, s.filmForceX);
+  appendRow(t.filmForceY, s.filmForceY);
+  appendRow(t.torqueInner, s.torqueInner);
+  appendRow(t.torqueOuter, s.torqueOuter);
+  appendRow(t.minGap, s.minGap);
+  appendRow(t.maxPressure, s.maxPressure);
+  appendRow(t.minFraction, s.minFraction);
+  appendRow(t.contact, s.contact);
+  appendRow(t.clearance, s.clearance);
+  ++t.samples;
+}
+
 std::vector<double> columnOf(const std::vector<double>& table, std::size_t samples,
                              std::size_t columns, std::size_t c) {
   std::vector<double> out(samples);

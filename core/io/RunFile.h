@@ -122,6 +122,11 @@ struct FieldSnapshot {
   std::vector<double> gap;                 // [m], same cells; empty when the file has no h_m
 };
 
+// Row k of a time series into a sized sample (RunSample::sizedFor), and a sample appended
+// to an in-memory time series: the two directions between rows and series.
+void sampleAt(const RunTimeseries& series, std::size_t k, RunSample& out);
+void appendSample(RunTimeseries& series, const RunSample& sample);
+
 // Column c of a row-major [samples x columns] array.
 std::vector<double> columnOf(const std::vector<double>& table, std::size_t samples,
                              std::size_t columns, std::size_t c);

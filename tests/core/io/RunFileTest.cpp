@@ -95,6 +95,29 @@ std::vector<double> field(int film, int snap, int cells, double base) {
   return v;
 }
 
+// appendSample and sampleAt are each other's inverse on an in-memory series (the video's
+// record, timeseries.csv from run.h5): every column of every row comes back exactly.
+TEST(RunFile, InMemorySeriesRowsRoundTrip) {
+  const RunLayout l = testLayout();
+  RunTimeseries series;
+  RunSample s = RunSample::sizedFor(l), back = RunSample::sizedFor(l);
+  for (int k = 0; k < 5; ++k) {
+    fillSample(s, k);
+    appendSample(series, s);
+  }
+  ASSERT_EQ(series.samples, 5u);
+  fillSample(s, 3);
+  sampleAt(series, 3, back);
+  EXPECT_EQ(back.time, s.time);
+  EXPECT_EQ(back.dof, s.dof);
+  EXPECT_EQ(back.ringSpeed, s.ringSpeed);
+  EXPECT_EQ(back.filmForceX, s.filmForceX);
+  EXPECT_EQ(back.torqueOuter, s.torqueOuter);
+  EXPECT_EQ(back.minFraction, s.minFraction);
+  EXPECT_EQ(back.contact, s.contact);
+  EXPECT_EQ(back.clearance, s.clearance);
+}
+
 TEST(RunFile, RoundTripIsBitExact) {
   const auto path = tempFile("roundtrip.h5");
   const RunLayout layout = testLayout();
