@@ -128,9 +128,7 @@ int runRenderVideo(const RenderOptions& o, VideoOptions v) {
   if (ts.samples < 2) throw InputError(in.path + ": fewer than two samples recorded");
   const double t0 = ts.time.front();
   const FrameTimes frames = placeFrames(vs.placement, t0, ts.time.back() - t0);
-  const auto& names = in.run.layout.dofNames;
-  const std::string dof =
-      !o.dof.empty() ? o.dof : (std::find(names.begin(), names.end(), "S2.x") != names.end() ? "S2.x" : names.front());
+  const std::string dof = dashboardWaterfallDof(in.run, o.dof);
   const Waterfall full = waterfallFromRun(in.run, in.path, dof);
   DashboardRunOptions ro;
   ro.film = o.film;

@@ -290,6 +290,13 @@ LinePlotData eccentricityFromRun(const RunData& run, const std::string& path, co
   return d;
 }
 
+std::string dashboardWaterfallDof(const RunData& run, const std::string& requested) {
+  if (!requested.empty()) return requested;
+  const auto& names = run.layout.dofNames;
+  if (names.empty()) return "";
+  return std::find(names.begin(), names.end(), "S2.x") != names.end() ? "S2.x" : names.front();
+}
+
 DashboardData dashboardFromRun(const RunData& run, const std::string& path, double time,
                                const DashboardRunOptions& o) {
   DashboardData d;
@@ -304,11 +311,7 @@ DashboardData dashboardFromRun(const RunData& run, const std::string& path, doub
   d.film = ex.result;
   d.orbit = orbitFromRun(run, path, run.layout.filmGeometry[std::size_t(film)].bearing, time, o.revolutions);
   d.orbit.title = run.layout.filmGeometry[std::size_t(film)].bearing + " orbits / clearance";
-  std::string dof = o.sensorDof;
-  if (dof.empty()) {
-    const auto& names = run.layout.dofNames;
-    dof = std::find(names.begin(), names.end(), "S2.x") != names.end() ? "S2.x" : names.front();
-  }
+  const std::string dof = dashboardWaterfallDof(run, o.sensorDof);
   Waterfall local;
   const Waterfall& full = o.fullWaterfall ? *o.fullWaterfall : (local = waterfallFromRun(run, path, dof));
   d.waterfall = spectrumMapOf(full, dof);

@@ -62,6 +62,10 @@ void addEccentricitySeries(LinePlotData& plot, const BearingAnalysis& bearing, c
                            const std::string& model);
 
 // A frame of the run-up video at `time` [s], from the run alone.
+// The signal the dashboard's waterfall shows: `requested`, or "S2.x" (the disk, paper Fig. 10)
+// when the run has it, else the first dof.
+std::string dashboardWaterfallDof(const RunData& run, const std::string& requested = "");
+
 struct DashboardRunOptions {
   std::string film;           // film whose fields are shown (empty: the first)
   std::string sensorDof;      // waterfall signal (empty: "S2.x" if recorded, else the first dof)
