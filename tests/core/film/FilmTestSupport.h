@@ -24,6 +24,17 @@ inline FilmSpec plainBearing(CavitationModel model, double D, double L, double c
   return s;
 }
 
+// The paper's supply of the inner film (Table 3, MODEL.md §2): six Ø1.5 mm holes at 2 bar
+// gauge in the ring bore, turning with the ring.
+inline FilmSpec withPaperHoles(FilmSpec s) {
+  SupplyHoles holes;
+  holes.count = 6;
+  holes.diameter = 1.5e-3;
+  holes.pressure = s.ambientPressure + 2e5;
+  s.supply.holes.push_back(holes);
+  return s;
+}
+
 inline FilmKinematics journalAt(double eps, double c, double omega, double squeeze = 0.0) {
   FilmKinematics k;
   k.innerPosition = {eps * c, 0.0};

@@ -11,13 +11,8 @@ namespace {
 FilmSpec paperInnerFilm(CavitationModel model) {
   // The paper's inner film (Table 3): journal Ø7.5 mm, L = 5 mm, c = 8.5 µm, six Ø1.5 mm
   // holes at 2 bar gauge turning with the ring.
-  FilmSpec s = plainBearing(model, 7.5e-3, 5e-3, 8.5e-6, 0.0107, 64, 16);
+  FilmSpec s = withPaperHoles(plainBearing(model, 7.5e-3, 5e-3, 8.5e-6, 0.0107, 64, 16));
   s.temperature = 353.15;
-  SupplyHoles holes;
-  holes.count = 6;
-  holes.diameter = 1.5e-3;
-  holes.pressure = s.ambientPressure + 2e5;
-  s.supply.holes.push_back(holes);
   return s;
 }
 

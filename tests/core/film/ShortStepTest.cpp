@@ -9,12 +9,7 @@ namespace rotorsim::test {
 namespace {
 
 TEST(ShortSteps, FractionFreezesAndNewtonConvergesAsDtVanishes) {
-  FilmSpec spec = plainBearing(CavitationModel::TwoPhase, 7.5e-3, 5e-3, 8.5e-6, 0.0107, 64, 16);
-  SupplyHoles holes;
-  holes.count = 6;
-  holes.diameter = 1.5e-3;
-  holes.pressure = spec.ambientPressure + 2e5;
-  spec.supply.holes.push_back(holes);
+  const FilmSpec spec = withPaperHoles(plainBearing(CavitationModel::TwoPhase, 7.5e-3, 5e-3, 8.5e-6, 0.0107, 64, 16));
   ReynoldsSolver solver(spec);
   FilmKinematics k = journalAt(0.6, 8.5e-6, 2 * std::numbers::pi * 1500);
   k.outerSpin = 2 * std::numbers::pi * 450;
