@@ -19,6 +19,7 @@ nlohmann::json runNumericsJson(const RunUpSettings& s, const char* integratorNam
   j["film_step_tolerance"] = s.filmStepTolerance;
   j["film_jacobian"] = s.filmJacobian;  // "exact" (adjoint sensitivities) or "finite-difference"
   j["film_jacobian_point"] = s.filmJacobianPoint;  // "step" or "accepted"
+  j["film_stages"] = s.filmStages;  // "own-time" or "whole-step"
   j["jacobian_reuse"] = s.resolvedJacobianReuse();
   j["reduction_cutoff_Hz"] = s.reductionCutoffHz;
   j["max_film_eccentricity"] = kMaxFilmEccentricity;

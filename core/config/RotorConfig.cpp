@@ -475,6 +475,7 @@ void readRunUp(const std::string& file, const toml::table& root, TableReader& to
     s.filmJacobian = r.string("film_jacobian", {"exact", "finite-difference"}, s.filmJacobian);
     s.filmTimeScheme = r.string("film_time_scheme", {"backward-euler", "bdf2"}, s.filmTimeScheme);
     s.filmJacobianPoint = r.string("film_jacobian_point", {"step", "accepted"}, s.filmJacobianPoint);
+    s.filmStages = r.string("film_stages", {"own-time", "whole-step"}, s.filmStages);
     s.jacobianReuse = r.integer("jacobian_reuse_steps", 1, 1000, s.resolvedJacobianReuse());
     s.filmThreads = r.integer("film_threads", 0, 64, s.filmThreads);
     s.reductionCutoffHz = r.number("reduction_cutoff_Hz", "Hz", kNonNegative, s.reductionCutoffHz);
@@ -586,6 +587,10 @@ RotorConfig parseRotorConfig(std::string_view text, const std::string& sourceNam
   if (!parseIntegratorMethod(cfg.runUp.integrator, method) || !integratorMethodAvailable(method))
     throw InputError(fmt::format("{}: runup.integrator = \"{}\": not available in this build", sourceName,
                                  cfg.runUp.integrator));
+  if (cfg.runUp.filmStages == "whole-step" && cfg.runUp.integrator == "cvode")
+    throw InputError(fmt::format("{}: runup.film_stages = \"whole-step\": needs runup.integrator \"ros2\" or \"ra34pw2\" "
+                                 "(CVODE steps the films to its own stage times)",
+                                 sourceName));
   top.finish();
   return cfg;
 }

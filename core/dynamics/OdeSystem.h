@@ -31,6 +31,16 @@ class OdeSystem {
     return false;
   }
 
+  // Optional: the integrator is about to attempt a step of length h from the last accepted
+  // state. A system whose f depends on the attempted step returns true: a run-up whose films
+  // are advanced over the whole attempted step in every stage (RunUpSettings::filmStages).
+  // The integrator then evaluates f at the step's start anew for each attempt, and takes
+  // the Jacobian there after f (where the system has just solved its films).
+  virtual bool beginAttempt(double h) {
+    (void)h;
+    return false;
+  }
+
   // The integrator accepted the step of length dt that ends at (t, y). A system with a
   // history (films) advances it here; the default has none.
   virtual void onAccepted(double t, std::span<const double> y, double dt) {

@@ -107,8 +107,18 @@ void Ros2Integrator::advanceTo(double tOut) {
       h = tOut - t_;
       cut = true;
     }
+    // A right-hand side that depends on the attempted step (OdeSystem::beginAttempt): f at
+    // the start for this h, then the Jacobian there.
+    const bool stepDependent = system_.beginAttempt(h);
+    if (stepDependent && !evaluate(t_, y_, f0_)) {
+      ++stats_.rejectedSteps;
+      h_ = 0.25 * h;
+      if (h_ < minStep)
+        throw IntegrationError(fmt::format("ros2: right-hand side fails at t = {:.6g} for every step size", t_));
+      continue;
+    }
     if (jacobianAge_ < 0 || jacobianAge_ >= options_.jacobianReuse) {
-      if (!computeJacobian(t_ + h)) {
+      if (!computeJacobian(stepDependent ? t_ : t_ + h)) {
         if (stats_.jacobianEvaluations > 0) {
           // A W-method keeps its order with any matrix: carry on with the last Jacobian
           // (the columns refreshed before the failure included).

@@ -112,6 +112,13 @@ bool RosenbrockWIntegrator::attemptStep(double h) {
     yNew_.noalias() += tb.m[i] * u_.col(i);
     err_.noalias() += (tb.m[i] - tb.mHat[i]) * u_.col(i);
   }
+  // The embedded solution's stability function does not vanish at infinity (RA34PW2:
+  // R^(-inf) = -0.478, against 0 for the solution), so for a stiff component (h |lambda| >> 1)
+  // the raw difference stays about half of that component's change however short the step:
+  // a light ring in its films (lambda ~ -5e6 /s) then held the run-up at ~1 us steps. Filtered
+  // by W^-1 (Shampine, ACM TOMS 8 (1982) 93; Hairer & Wanner II, Sect. IV.8, Eq. 8.20 for
+  // RADAU5), it falls as 1/(h gamma |lambda|) there and is unchanged to O(h) where h |lambda| << 1.
+  err_ = lu_.solve(err_);
   return true;
 }
 
@@ -136,8 +143,16 @@ void RosenbrockWIntegrator::advanceTo(double tOut) {
       h = tOut - t_;
       cut = true;
     }
+    const bool stepDependent = system_.beginAttempt(h);
+    if (stepDependent && !evaluate(t_, y_, f0_)) {
+      ++stats_.rejectedSteps;
+      h_ = 0.25 * h;
+      if (h_ < minStep)
+        throw IntegrationError(fmt::format("{}: right-hand side fails at t = {:.6g} for every step size", who, t_));
+      continue;
+    }
     if (jacobianAge_ < 0 || jacobianAge_ >= options_.jacobianReuse) {
-      if (!computeJacobian(t_ + h)) {
+      if (!computeJacobian(stepDependent ? t_ : t_ + h)) {
         if (stats_.jacobianEvaluations > 0) {
           jacobianAge_ = 0;  // a W-method keeps its order with the last matrix
         } else {

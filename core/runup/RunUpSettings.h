@@ -36,6 +36,16 @@ struct RunUpSettings {
   // The films' storage term in a step: "backward-euler" (first order) or "bdf2" (second
   // order over the last two accepted steps; core/film/FilmSpec.h FilmTimeScheme).
   std::string filmTimeScheme = "backward-euler";
+  // The films each stage of a step sees (models with a history: two-phase, Elrod):
+  // "own-time", the films advanced from the accepted time to the stage's own time c_i h; or
+  // "whole-step", advanced over the whole attempted step h with the stage's kinematics. A
+  // cavitated film relaxes towards its rupture and reformation fronts within a few
+  // microseconds, so films stepped over the different c_i h of one step disagree by more
+  // than the step's error (measured: 1.3 % of the inner film's force between its accepted
+  // solve and a 10 ns step from it), and the error test, seeing that, cuts the step to ~1 us.
+  // With "whole-step" every stage, and the Jacobian, has the film of one step length
+  // (docs/numerics.md#film-stages).
+  std::string filmStages = "own-time";
   // Newton tolerance of the films' transient steps (FilmSpec::stepTolerance, scaled residual).
   double filmStepTolerance = 1e-6;
 

@@ -343,10 +343,18 @@ void RunUpSystem::reducedUnbalance(Eigen::VectorXd& q) const {
   q.noalias() = reduced_.transform.transpose() * fullForce_;
 }
 
+// "whole-step" films (RunUpSettings::filmStages): every stage of this attempt, its start
+// included, sees the films advanced over the whole step h from the accepted history.
+bool RunUpSystem::beginAttempt(double h) {
+  const bool history = settings_.model == CavitationModel::TwoPhase || settings_.model == CavitationModel::Elrod;
+  attemptStep_ = settings_.filmStages == "whole-step" && history ? h : 0.0;
+  return attemptStep_ > 0.0;
+}
+
 bool RunUpSystem::rhs(double t, std::span<const double> y, std::span<double> ydot) {
-  const double dt = t - acceptedTime_;
-  const bool atAccepted =
-      dt <= 0.0 && std::memcmp(y.data(), acceptedState_.data(), sizeof(double) * dimension_) == 0;
+  const double dt = attemptStep_ > 0.0 ? attemptStep_ : t - acceptedTime_;
+  const bool atAccepted = attemptStep_ == 0.0 && dt <= 0.0 &&
+                          std::memcmp(y.data(), acceptedState_.data(), sizeof(double) * dimension_) == 0;
   if (atAccepted) {
     assemble(Stage::Accepted, t, y, ydot);
     return true;
@@ -356,6 +364,7 @@ bool RunUpSystem::rhs(double t, std::span<const double> y, std::span<double> ydo
   if (!solveBearings(Stage::Trial, FilmSolve::Step, t, y, dt > 0.0 ? dt : 1e-9)) return false;
   trialCurrent_ = true;
   trialTime_ = t;
+  trialStep_ = dt > 0.0 ? dt : 1e-9;
   std::copy(y.begin(), y.end(), trialState_.begin());
   assemble(Stage::Trial, t, y, ydot);
   return true;
@@ -376,7 +385,7 @@ bool RunUpSystem::jacobian(double t, std::span<const double> y, std::span<const 
   }
   if (bearingCount() == 0) return true;
 
-  const double dt = std::max(t - acceptedTime_, 1e-9);
+  const double dt = attemptStep_ > 0.0 ? attemptStep_ : std::max(t - acceptedTime_, 1e-9);
   const bool ok = settings_.filmJacobian == "exact" ? exactFilmJacobian(t, y, dt, jac)
                                                    : finiteDifferenceFilmJacobian(t, y, dt, jac);
   return ok && jac.allFinite();
@@ -387,7 +396,7 @@ bool RunUpSystem::jacobian(double t, std::span<const double> y, std::span<const 
 // law alone. Both enter through the journal forces (M_r^-1 columns) and the ring's equations.
 bool RunUpSystem::exactFilmJacobian(double t, std::span<const double> y, double dt, Eigen::Map<Eigen::MatrixXd>& jac) {
   const int r = reducedSize_;
-  const bool atTrial = trialCurrent_ && trialTime_ == t &&
+  const bool atTrial = trialCurrent_ && trialTime_ == t && trialStep_ == dt &&
                        std::memcmp(y.data(), trialState_.data(), sizeof(double) * dimension_) == 0;
   const bool atAccepted = jacobianFromAcceptedSolve() && filmsAtAccepted_ &&
                           std::memcmp(y.data(), acceptedState_.data(), sizeof(double) * dimension_) == 0;
@@ -504,6 +513,7 @@ bool RunUpSystem::finiteDifferenceFilmJacobian(double t, std::span<const double>
 }
 
 void RunUpSystem::onAccepted(double t, std::span<const double> y, double dt) {
+  attemptStep_ = 0.0;
   // The films at the accepted state become the history (one more solve: the accepted state
   // of a Rosenbrock step is not one of its stages).
   for (int f = 0; f < filmCount(); ++f) contactBefore_[f] = film(f).contact;

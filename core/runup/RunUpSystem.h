@@ -64,6 +64,7 @@ class RunUpSystem : public OdeSystem {
 
   int dimension() const override { return dimension_; }
   bool rhs(double t, std::span<const double> y, std::span<double> ydot) override;
+  bool beginAttempt(double h) override;
   bool jacobian(double t, std::span<const double> y, std::span<const double> f, std::span<double> J) override;
   void onAccepted(double t, std::span<const double> y, double dt) override;
 
@@ -188,7 +189,10 @@ class RunUpSystem : public OdeSystem {
   std::vector<double> perturbed_;
   // The state of the films' last trial solves (rhs), so that a Jacobian there reuses them.
   std::vector<double> trialState_;
-  double trialTime_ = 0.0;
+  double trialTime_ = 0.0, trialStep_ = 0.0;  // and the film step length of that solve
+  // The attempted step while every stage's films are advanced over the whole step
+  // (settings_.filmStages == "whole-step"), 0 otherwise and between attempts.
+  double attemptStep_ = 0.0;
   bool trialCurrent_ = false;
   bool filmsAtAccepted_ = false;  // every film's last solve is that of the accepted state
   std::vector<int> columnIndex_;

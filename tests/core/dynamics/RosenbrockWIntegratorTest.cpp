@@ -1,6 +1,7 @@
 // RA34PW2 (core/dynamics/RosenbrockWIntegrator) against closed forms: its order with an exact
 // and with a stale Jacobian (a W-method keeps its order with any matrix), the tableau's own
-// order conditions, a stiff forced spring-damper and the onAccepted contract.
+// order conditions, a stiff forced spring-damper, Prothero & Robinson's stiff problem and the
+// onAccepted contract.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -102,9 +103,11 @@ TEST(RosenbrockWIntegrator, StabilityFunctionOfAnOrderThreeLStableMethod) {
 }
 
 // A stiff forced spring-damper (roots -1e-3 and -1e3, forced at Omega = 1): the stiff mode
-// must not limit the step (L-stability), and the error falls with the tolerance: 100x
-// tighter, at least 10x smaller (as for ROS2, Hairer & Wanner II Sect. IV.8; stiff order
-// reduction keeps it from the tol^1 of a non-stiff problem).
+// must not limit the step (L-stability), each answer meets its tolerance, and the error
+// falls with it: 1e4x tighter, at least 100x smaller (as for ROS2, Hairer & Wanner II Sect.
+// IV.8; stiff order reduction keeps it from the tol^1 of a non-stiff problem). Measured:
+// 5.3e-7, 4.4e-7 and 3.6e-9 at 1e-3, 1e-5, 1e-7, in 29, 48 and 142 steps (without the W^-1
+// filter of the error estimate 5.3e-7, 4.6e-8, 1.3e-9 in 29, 68 and 235).
 struct SpringDamper final : OdeSystem {
   double c = 1000.0, k = 1.0;
   int dimension() const override { return 2; }
@@ -137,9 +140,44 @@ TEST(RosenbrockWIntegrator, StiffProblemAndOnAcceptedContract) {
   const double e1 = std::abs(run(1e-3, &loose) - ref), e2 = std::abs(run(1e-5, nullptr) - ref),
                e3 = std::abs(run(1e-7, nullptr) - ref);
   EXPECT_LT(loose.steps, 500);  // an explicit method: h < 2e-3, 1e4 steps
-  EXPECT_LT(e1, 1e-2);
-  EXPECT_LT(e2, e1 / 10.0);
-  EXPECT_LT(e3, e2 / 10.0);
+  EXPECT_LT(e1, 1e-3);
+  EXPECT_LT(e2, 1e-5);
+  EXPECT_LT(e3, 1e-7);
+  EXPECT_LT(e3, e1 / 100.0);
+}
+
+// Prothero & Robinson's problem, y' = lambda (y - g(t)) + g'(t) with g = sin t and
+// lambda = -1e6: the exact solution is y = g, and any deviation from it dies in 1 us. The
+// error estimate must see the solution's error, not the stiff component's share of the
+// embedded solution (R^(-inf) = -0.478 for RA34PW2's, 0 for the solution's), which stays
+// about half of each step's drift of g however short the step. Unfiltered, the steps grow
+// like tol^-0.45 (measured: 13, 29 and 103 steps at 1e-4, 1e-6, 1e-8, with errors 3e-9,
+// 6e-11, 2e-11); filtered by W^-1 they stay at 10-11, and the answer still meets each
+// tolerance.
+struct ProtheroRobinson final : OdeSystem {
+  double lambda = -1e6;
+  int dimension() const override { return 1; }
+  bool rhs(double t, std::span<const double> y, std::span<double> yd) override {
+    yd[0] = lambda * (y[0] - std::sin(t)) + std::cos(t);
+    return true;
+  }
+};
+
+TEST(RosenbrockWIntegrator, StiffComponentsLeaveTheErrorEstimate) {
+  std::vector<long> steps;
+  for (double tol : {1e-4, 1e-6, 1e-8}) {
+    ProtheroRobinson s;
+    IntegratorOptions o;
+    o.relativeTolerance = tol;
+    o.absoluteTolerance = tol;
+    RosenbrockWIntegrator in(s, o, ra34pw2Tableau());
+    const std::vector<double> y = {0.0};
+    in.initialize(0.0, y);
+    in.advanceTo(2.0);
+    EXPECT_LT(std::abs(in.state()[0] - std::sin(2.0)), tol) << "tol " << tol;
+    steps.push_back(in.statistics().steps);
+  }
+  EXPECT_LT(steps[2], 2 * steps[0]) << steps[0] << ", " << steps[1] << ", " << steps[2] << " steps";
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // journals far off-centre and moving, the rings too: the oil-whip regime's kind of state).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -17,11 +18,16 @@
 namespace rotorsim {
 namespace {
 
-TEST(RunUpSystem, ExactFilmJacobianMatchesCentralDifferencesOfTheRightHandSide) {
+// The largest relative difference over the bearing columns between the exact Jacobian and
+// central differences of rhs at (t, y), the films stepped over `filmStep` seconds in every
+// evaluation when it is > 0 (film_stages = "whole-step": every stage sees the film of the
+// attempted step's length), else from the accepted time t = 0 to t.
+double worstJacobianColumn(double t, double filmStep) {
   RotorConfig cfg = defaultRotorConfig();
   cfg.runUp.tableTimes = {0.0, 1.0};
   cfg.runUp.tableSpeedsHz = {1490.0, 1490.0};
   cfg.runUp.filmStepTolerance = 1e-11;
+  if (filmStep > 0) cfg.runUp.filmStages = "whole-step";
   const RotorModel model = buildModel(cfg);
   std::vector<int> boundary;
   for (const RotorBearingStation& b : model.bearings) {
@@ -53,27 +59,39 @@ TEST(RunUpSystem, ExactFilmJacobianMatchesCentralDifferencesOfTheRightHandSide) 
     y[r + jy] = y[o + 3] + 0.6 * ci * whirl * std::cos(a + 1.0);
     for (int c : {jx, jy, r + jx, r + jy, o, o + 1, o + 2, o + 3, o + 4}) columns.push_back(c);
   }
-  const double t = 2e-6;  // one step after the accepted state at t = 0
+  if (filmStep > 0) EXPECT_TRUE(system.beginAttempt(filmStep));  // two-phase films have a history
   std::vector<double> f(n), J(static_cast<std::size_t>(n) * n);
-  ASSERT_TRUE(system.rhs(t, y, f));
-  ASSERT_TRUE(system.jacobian(t, y, f, J));
+  EXPECT_TRUE(system.rhs(t, y, f));
+  EXPECT_TRUE(system.jacobian(t, y, f, J));
   const Eigen::Map<const Eigen::MatrixXd> jac(J.data(), n, n);
 
+  double worst = 0.0;
   std::vector<double> fp(n), fm(n), yp = y;
   for (int c : columns) {
     const bool spin = (c >= 2 * r) && ((c - 2 * r) % 6 == 4);
     const bool velocity = (c >= r && c < 2 * r) || (c >= 2 * r && ((c - 2 * r) % 6 == 2 || (c - 2 * r) % 6 == 3));
     const double h = spin ? 1e-6 * std::abs(y[c]) : 1e-6 * ci * (velocity ? whirl : 1.0);
     yp[c] = y[c] + h;
-    ASSERT_TRUE(system.rhs(t, yp, fp));
+    EXPECT_TRUE(system.rhs(t, yp, fp));
     yp[c] = y[c] - h;
-    ASSERT_TRUE(system.rhs(t, yp, fm));
+    EXPECT_TRUE(system.rhs(t, yp, fm));
     yp[c] = y[c];
     Eigen::VectorXd fd(n);
     for (int i = 0; i < n; ++i) fd[i] = (fp[i] - fm[i]) / (2 * h);
-    const double err = (jac.col(c) - fd).norm() / fd.norm();
-    EXPECT_LT(err, 1e-4) << "column " << c << ": |J - FD| / |FD| = " << err;
+    worst = std::max(worst, (jac.col(c) - fd).norm() / fd.norm());
   }
+  return worst;
+}
+
+TEST(RunUpSystem, ExactFilmJacobianMatchesCentralDifferencesOfTheRightHandSide) {
+  EXPECT_LT(worstJacobianColumn(2e-6, 0.0), 1e-4);  // one step after the accepted state at t = 0
+}
+
+// With film_stages = "whole-step" the step's start is no longer the accepted state: f and the
+// Jacobian there are those of the films over the attempted step (5 us), the same films every
+// stage of the attempt sees.
+TEST(RunUpSystem, WholeStepFilmsJacobianIsThatOfTheAttemptedStep) {
+  EXPECT_LT(worstJacobianColumn(0.0, 5e-6), 1e-4);
 }
 
 }  // namespace
