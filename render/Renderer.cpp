@@ -1,7 +1,5 @@
 #include "render/Renderer.h"
 
-#include <chrono>
-
 #include <imgui.h>
 
 #include <algorithm>
@@ -289,7 +287,8 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(ContextBackend backend, int samples) : context_(createOffscreenContext(backend)) {
+Renderer::Renderer(ContextBackend backend, int samples)
+    : context_(createOffscreenContext(backend)), meter_("llvmpipe") {
   impl_ = std::make_unique<Impl>(context_->gl(), samples);
 }
 
@@ -308,8 +307,7 @@ const FontSet& Renderer::fonts(double dpi) {
 void Renderer::render(const Scene& scene, Image& out) { render(scene, ImGuiOverlay{}, out); }
 
 void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& out, bool sameScene) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const CpuSample t0 = meter_.now();
   context_->makeCurrent();
   Impl& r = *impl_;
   const GlApi& gl = context_->gl();
@@ -336,15 +334,24 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
     r.drawText(scene);
     if (withOverlay) r.target->keepScene();
   }
+  CpuSample t1 = t0;
   if (withOverlay) {
+    // Finished here only to split the costs: keepScene's copy waits for the scene anyway.
+    gl.Finish();
+    t1 = meter_.now();
     // Straight "over" for the panel's own colours, as ImGui's backends blend.
     r.renderImGui(overlay.drawData, r.overlayAtlas(*overlay.atlas), scene);
   }
   gl.Finish();  // the read-back waits for it anyway; here it splits the time
-  const auto t1 = Clock::now();
+  const CpuSample t2 = meter_.now();
   r.target->readPixels(out);
-  times_.draw = std::chrono::duration<double>(t1 - t0).count();
-  times_.readback = std::chrono::duration<double>(Clock::now() - t1).count();
+  const CpuSample t3 = meter_.now();
+  auto part = [](const CpuSample& a, const CpuSample& b) {
+    return RenderPart{b.wall - a.wall, b.thread - a.thread, b.helpers - a.helpers};
+  };
+  times_.scene = part(t0, withOverlay ? t1 : t2);
+  times_.overlay = withOverlay ? part(t1, t2) : RenderPart{};
+  times_.readback = part(t2, t3);
   if (GLenum e = gl.GetError(); e != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + std::to_string(e) + " while rendering");
 }

@@ -10,6 +10,7 @@
 struct ImDrawData;
 struct ImFontAtlas;
 
+#include "render/CpuMeter.h"
 #include "render/FontSet.h"
 #include "render/Image.h"
 #include "render/OffscreenContext.h"
@@ -24,10 +25,18 @@ struct ImGuiOverlay {
   ImFontAtlas* atlas = nullptr;  // uploaded once per atlas, kept for the Renderer's life
 };
 
-// Where the last render's wall time went [s]: drawing (until the GPU, llvmpipe here, has
-// finished) and reading the pixels back into the Image.
+// One part of a render [s]: wall time, the render thread's CPU and llvmpipe's rasteriser
+// threads' CPU (CpuMeter.h) while it ran.
+struct RenderPart {
+  double wall = 0, thread = 0, rasterisers = 0;
+};
+
+// Where the last render's time went: the scene, the overlay (each until llvmpipe has
+// finished it), and reading the pixels back into the Image. A reused scene's part is the
+// copy of its kept pixels.
 struct RenderTimes {
-  double draw = 0, readback = 0;
+  RenderPart scene, overlay, readback;
+  double draw() const { return scene.wall + overlay.wall; }
 };
 
 class Renderer {
@@ -58,6 +67,7 @@ class Renderer {
   struct Impl;
   std::unique_ptr<OffscreenContext> context_;
   std::unique_ptr<Impl> impl_;
+  CpuMeter meter_;  // after the context: llvmpipe's threads exist then
   RenderTimes times_;
 };
 

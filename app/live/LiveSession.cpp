@@ -37,6 +37,7 @@
 #include "core/InputError.h"
 #include "core/config/RotorConfig.h"
 #include "core/io/RunFile.h"
+#include "render/CpuMeter.h"
 #include "render/DashboardBuilder.h"
 #include "render/DashboardFigure.h"
 #include "render/FieldFigure.h"
@@ -215,6 +216,22 @@ class Session {
                      {"draw", costs_.draw.load() / n * 1e3},   {"readback", costs_.readback.load() / n * 1e3},
                      {"jpeg_per_frame_sent", costs_.jpeg.load() / std::max(1L, long(server_ ? server_->framesSent() : 1)) * 1e3},
                      {"frames", costs_.frames.load()}, {"scene_reused", costs_.reused.load()}};
+    // The same parts in CPU time [ms per rendered frame]: the render thread's, and llvmpipe's
+    // rasteriser threads' ("..._rasterisers"), which do most of the drawing while the render
+    // thread waits; what the frames take from the simulation's cores.
+    const auto& c = costs_.cpu;
+    j["frame_cpu_ms"] = {{"layout", c.layout.load() / n * 1e3},
+                         {"panel_build", c.panelBuild.load() / n * 1e3},
+                         {"scene_draw", c.sceneDraw.load() / n * 1e3},
+                         {"scene_draw_rasterisers", c.sceneRasterisers.load() / n * 1e3},
+                         {"panel_draw", c.panelDraw.load() / n * 1e3},
+                         {"panel_draw_rasterisers", c.panelRasterisers.load() / n * 1e3},
+                         {"readback", c.readback.load() / n * 1e3},
+                         {"readback_rasterisers", c.readbackRasterisers.load() / n * 1e3},
+                         {"jpeg_per_frame_sent", c.jpeg.load() / std::max(1L, long(server_ ? server_->framesSent() : 1)) * 1e3},
+                         {"frames", costs_.frames.load()}};
+    // All CPU of the render thread and of the rasterisers since the session started [s].
+    j["render_thread_s"] = {{"cpu", c.renderThread.load()}, {"rasterisers", c.rasterisers.load()}};
     // The simulation thread's own share of the session: what `run` does not do.
     j["simulation_thread_s"] = {{"publish", costs_.publish.load()}, {"publishes", costs_.publishes.load()},
                                 {"samples", costs_.samples.load()}};
@@ -747,6 +764,8 @@ class Session {
       return;
     }
     JpegEncoder jpeg;
+    const CpuMeter ownCpu, allCpu("llvmpipe");  // the render thread's; and with the rasterisers
+    const CpuSample cpuStart = allCpu.now();
     StillPolicy still;
     InputMapper input;
     SurfaceCameraControl cameraControl;
@@ -778,12 +797,19 @@ class Session {
       auto f = std::make_shared<EncodedFrame>();
       f->number = frameNumber;
       const auto t0 = Clock::now();
+      const double cpu0 = ownCpu.now().thread;
       f->bytes = frameMessage(h, jpeg.encode(shown, q));
       costs_.add(costs_.jpeg, secondsSince(t0));
+      costs_.add(costs_.cpu.jpeg, ownCpu.now().thread - cpu0);
       server_->broadcast(std::move(f));
     };
     bool drawAgain = false;  // a widget acted: its effect is drawn at once, not a period later
     while (!renderStop_) {
+      {
+        const CpuSample c = allCpu.now();
+        costs_.cpu.renderThread.store(c.thread - cpuStart.thread);
+        costs_.cpu.rasterisers.store(c.helpers - cpuStart.helpers);
+      }
       const auto tick = Clock::now();
       bool inputWaiting = false, recentInput = false;
       {
@@ -892,6 +918,7 @@ class Session {
           spec.orbit = &data->orbits[std::size_t(film)];
         }
         const auto sceneStart = Clock::now();
+        const double sceneCpu0 = ownCpu.now().thread;
         // The same figure of the same instant as last time (a paused run, the pointer on the
         // panel or hovering): the scene and its pixels are reused and only the panel drawn.
         const SceneKey key{data, figure, film, cameraNow.azimuthDeg, cameraNow.elevationDeg, cameraNow.zoom,
@@ -901,6 +928,7 @@ class Session {
           scene = buildVideoFrameScene(renderer->fonts(videoFrameDpi(height)), *data, spec);
           drawnScene = key;
           costs_.add(costs_.scene, secondsSince(sceneStart));
+          costs_.add(costs_.cpu.layout, ownCpu.now().thread - sceneCpu0);
         } else {
           costs_.reused.fetch_add(1);
         }
@@ -911,8 +939,10 @@ class Session {
           readout_ = readout;
         }
         const auto panelStart = Clock::now();
+        const double panelCpu0 = ownCpu.now().thread;
         const PanelResult pr = panel->frame(in, width, height, secondsSince(lastFrame), panelView(*data));
         costs_.add(costs_.panel, secondsSince(panelStart));
+        costs_.add(costs_.cpu.panelBuild, ownCpu.now().thread - panelCpu0);
         lastFrame = Clock::now();
         panelWantsMouse = pr.wantMouse;
         panelRight = pr.right;
@@ -926,8 +956,15 @@ class Session {
           }
         }
         renderer->render(scene, panel->overlay(), image, sameScene);
-        costs_.add(costs_.draw, renderer->lastTimes().draw);
-        costs_.add(costs_.readback, renderer->lastTimes().readback);
+        const RenderTimes& rt = renderer->lastTimes();
+        costs_.add(costs_.draw, rt.draw());
+        costs_.add(costs_.readback, rt.readback.wall);
+        costs_.add(costs_.cpu.sceneDraw, rt.scene.thread);
+        costs_.add(costs_.cpu.sceneRasterisers, rt.scene.rasterisers);
+        costs_.add(costs_.cpu.panelDraw, rt.overlay.thread);
+        costs_.add(costs_.cpu.panelRasterisers, rt.overlay.rasterisers);
+        costs_.add(costs_.cpu.readback, rt.readback.thread);
+        costs_.add(costs_.cpu.readbackRasterisers, rt.readback.rasterisers);
         costs_.frames.fetch_add(1);
         const bool changedPicture = image.width != shown.width || image.height != shown.height || image.rgba != shown.rgba;
         std::swap(image, shown);
@@ -1016,6 +1053,11 @@ class Session {
     // The simulation thread's [s]: publishing frames, and the per-sample bookkeeping.
     std::atomic<double> publish{0}, samples{0};
     std::atomic<long> publishes{0};
+    // CPU time [s]: per part of a frame (sums), and all of the render thread and rasterisers.
+    struct {
+      std::atomic<double> layout{0}, panelBuild{0}, sceneDraw{0}, sceneRasterisers{0}, panelDraw{0},
+          panelRasterisers{0}, readback{0}, readbackRasterisers{0}, jpeg{0}, renderThread{0}, rasterisers{0};
+    } cpu;
     static void add(std::atomic<double>& sum, double v) { sum.store(sum.load() + v); }  // one writer
   } costs_;
   std::atomic<bool> renderStop_{false};
