@@ -5,6 +5,7 @@
 
 #include "render/FieldFigure.h"
 #include "render/PlotFigures.h"
+#include "render/SceneRegion.h"
 #include "render/ThreeDFigures.h"
 
 namespace rotorsim {
@@ -65,7 +66,10 @@ Scene buildDashboardScene(const FontSet& fonts, const DashboardData& d, const Da
   // Bottom row: the waterfall, the ring speed ratio over the eccentricities (both over the
   // run-up's speed axis), the current values.
   const float wf = std::round(W * 0.42f), plots = std::round(W * 0.72f), plotMid = std::round((mid + H) / 2);
-  drawWaterfall(s, fonts, {0, mid, wf, H}, d.waterfall, "Waterfall so far");
+  // A region of its own: late in a run-up its lines are most of the frame's triangles and a
+  // slice arrives only every few frames, so the live renderer keeps its pixels meanwhile.
+  const PixelRect waterfall{0, mid, wf, H};
+  drawAsRegion(s, waterfall, [&](Scene& part) { drawWaterfall(part, fonts, waterfall, d.waterfall, "Waterfall so far"); });
   drawLinePlot(s, fonts, {wf + s.px(8), mid + s.px(6), plots, plotMid}, d.ringSpeedRatio);
   drawLinePlot(s, fonts, {wf + s.px(8), plotMid + s.px(4), plots, H}, d.eccentricity);
   drawValues(s, fonts, {plots + s.px(18), mid + s.px(24), W - s.px(16), H - s.px(16)}, d);

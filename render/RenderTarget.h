@@ -22,6 +22,7 @@ class RenderTarget {
   void keepScene();
   bool restoreScene();  // false when nothing is kept (or the target is multisampled)
 
+  GLuint framebuffer() const { return msFbo_; }  // the one drawn into
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }

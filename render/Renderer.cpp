@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "render/RegionCache.h"
 #include "render/RenderTarget.h"
 #include "render/ShaderProgram.h"
 
@@ -32,6 +33,7 @@ struct Renderer::Impl {
   std::map<long, TextResources> text;  // by dpi * 1000
   std::map<const ImFontAtlas*, GLuint> overlayAtlases;
   std::unique_ptr<RenderTarget> target;
+  std::vector<std::unique_ptr<RegionCache>> regionCaches;  // per scene region, for `target`
 
   Impl(const GlApi& g, int s)
       : gl(g), samples(s),
@@ -209,8 +211,9 @@ struct Renderer::Impl {
     gl.Viewport(0, 0, s.width, s.height);
   }
 
-  void drawText(const Scene& s) {
-    if (s.texts.empty()) return;
+  // `clip`: the part of the scene the text may draw into.
+  void drawText(const std::vector<TextItem>& texts, const Scene& s, const PixelRect& clip) {
+    if (texts.empty()) return;
     TextResources& t = textFor(s.dpi);
     ImGui::SetCurrentContext(t.imgui);
     ImGuiIO& io = ImGui::GetIO();
@@ -221,7 +224,7 @@ struct Renderer::Impl {
     // ImGui culls glyphs outside the clip rectangle before we rotate them: a vertical label
     // laid out horizontally may reach past the image edge, so clip only after rotation.
     list->PushClipRect(ImVec2(-1e5f, -1e5f), ImVec2(1e5f, 1e5f), false);
-    for (const TextItem& item : s.texts) {
+    for (const TextItem& item : texts) {
       ImFont* font = t.fonts->font(item.sizePt, item.bold);
       const float size = t.fonts->pixels(item.sizePt);
       const ImVec2 box = font->CalcTextSizeA(size, 1e9f, 0.0f, item.text.c_str());
@@ -242,12 +245,37 @@ struct Renderer::Impl {
     }
     list->PopClipRect();
     ImGui::Render();
-    renderImGui(ImGui::GetDrawData(), t.texture, s);
+    renderImGui(ImGui::GetDrawData(), t.texture, s, clip);
+  }
+
+  static PixelRect whole(const Scene& s) { return {0, 0, float(s.width), float(s.height)}; }
+
+  // Region k of the scene: its kept pixels if they show the same content, else drawn on the
+  // background (cleared just before) within its rectangle and kept.
+  void drawRegion(std::size_t k, const Scene& s, RenderTimes& times) {
+    const SceneRegion& g = s.regions[k];
+    const bool cacheable = target->samples() == 1;
+    if (cacheable && regionCaches.size() > k && regionCaches[k] && regionCaches[k]->holds(g, s)) {
+      regionCaches[k]->restore(target->framebuffer());
+      ++times.regionsReused;
+      return;
+    }
+    gl.Enable(GL_SCISSOR_TEST);
+    gl.Scissor(GLint(g.rect.x0), GLint(s.height - g.rect.y1), GLsizei(g.rect.width()), GLsizei(g.rect.height()));
+    drawCanvas(g.canvas, s);
+    gl.Disable(GL_SCISSOR_TEST);
+    drawText(g.texts, s, g.rect);  // scissors each command itself, within the rectangle
+    ++times.regionsDrawn;
+    if (!cacheable) return;
+    if (regionCaches.size() <= k) regionCaches.resize(k + 1);
+    if (!regionCaches[k]) regionCaches[k] = std::make_unique<RegionCache>(gl, target->width(), target->height());
+    regionCaches[k]->store(g, s, target->framebuffer());
   }
 
   // The project's own renderer of ImGui's draw lists (ImGui's OpenGL3 backend loads GL
   // through its own loader, which cannot reach OSMesa's entry points).
-  void renderImGui(const ImDrawData* data, GLuint texture, const Scene& s) {
+  // Each command is scissored to its own clip rectangle within `clip`.
+  void renderImGui(const ImDrawData* data, GLuint texture, const Scene& s, const PixelRect& clip) {
     imgui.use();
     setViewport(imgui, s);
     gl.Uniform1i(imgui.uniform("fontAtlas"), 0);
@@ -274,8 +302,8 @@ struct Renderer::Impl {
                              reinterpret_cast<void*>(offsetof(ImDrawVert, col)));
       for (const ImDrawCmd& cmd : list->CmdBuffer) {
         if (cmd.UserCallback || cmd.ElemCount == 0) continue;
-        const float x0 = std::max(cmd.ClipRect.x, 0.0f), y0 = std::max(cmd.ClipRect.y, 0.0f);
-        const float x1 = std::min(cmd.ClipRect.z, float(s.width)), y1 = std::min(cmd.ClipRect.w, float(s.height));
+        const float x0 = std::max(cmd.ClipRect.x, clip.x0), y0 = std::max(cmd.ClipRect.y, clip.y0);
+        const float x1 = std::min(cmd.ClipRect.z, clip.x1), y1 = std::min(cmd.ClipRect.w, clip.y1);
         if (x1 <= x0 || y1 <= y0) continue;
         gl.Scissor(GLint(x0), GLint(s.height - y1), GLsizei(x1 - x0), GLsizei(y1 - y0));
         gl.DrawElementsBaseVertex(GL_TRIANGLES, GLsizei(cmd.ElemCount),
@@ -313,8 +341,10 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
   const GlApi& gl = context_->gl();
   const int samples = std::min(scene.samples, r.samples);
   if (!r.target || r.target->width() != scene.width || r.target->height() != scene.height ||
-      r.target->requestedSamples() != samples)
+      r.target->requestedSamples() != samples) {
+    r.regionCaches.clear();
     r.target = std::make_unique<RenderTarget>(gl, scene.width, scene.height, samples);
+  }
   r.target->bind();
   gl.Disable(GL_DEPTH_TEST);
   gl.Disable(GL_CULL_FACE);
@@ -322,16 +352,18 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
   // Colour blends "over"; destination alpha accumulates so an opaque background stays opaque.
   gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const bool withOverlay = overlay.drawData && overlay.atlas;
+  times_.regionsDrawn = times_.regionsReused = 0;
   if (!(sameScene && withOverlay && r.target->restoreScene())) {
     gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
                   scene.background.a / 255.0f);
     gl.ClearDepth(1.0);
     gl.Clear(GL_COLOR_BUFFER_BIT);  // depth is cleared by the surfaces that use it
+    for (std::size_t k = 0; k < scene.regions.size(); ++k) r.drawRegion(k, scene, times_);
     r.drawCanvas(scene.underlay, scene);
     for (const SurfaceLayer& m : scene.surfaces) r.drawSurface(m, scene);
     for (const FieldLayer& f : scene.fields) r.drawField(f, scene);
     r.drawCanvas(scene.canvas, scene);
-    r.drawText(scene);
+    r.drawText(scene.texts, scene, Impl::whole(scene));
     if (withOverlay) r.target->keepScene();
   }
   CpuSample t1 = t0;
@@ -340,7 +372,7 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
     gl.Finish();
     t1 = meter_.now();
     // Straight "over" for the panel's own colours, as ImGui's backends blend.
-    r.renderImGui(overlay.drawData, r.overlayAtlas(*overlay.atlas), scene);
+    r.renderImGui(overlay.drawData, r.overlayAtlas(*overlay.atlas), scene, Impl::whole(scene));
   }
   gl.Finish();  // the read-back waits for it anyway; here it splits the time
   const CpuSample t2 = meter_.now();

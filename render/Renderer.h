@@ -36,6 +36,7 @@ struct RenderPart {
 // copy of its kept pixels.
 struct RenderTimes {
   RenderPart scene, overlay, readback;
+  int regionsDrawn = 0, regionsReused = 0;  // scene regions drawn, and copied from the last frame's
   double draw() const { return scene.wall + overlay.wall; }
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // Everything one picture shows, as plain data: figures build a Scene (CPU only, testable
 // without GL) and the Renderer draws it. Layers, bottom to top:
-//   underlay canvas, lit surfaces (depth-tested), colour-mapped fields, canvas, text.
+//   regions (each a canvas and text of its own, clipped to its rectangle), underlay canvas,
+//   lit surfaces (depth-tested), colour-mapped fields, canvas, text.
 #include <algorithm>
 #include <array>
 #include <string>
@@ -17,6 +18,7 @@ struct PixelRect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [px], y down
   float width() const { return x1 - x0; }
   float height() const { return y1 - y0; }
+  friend bool operator==(const PixelRect&, const PixelRect&) = default;
 };
 
 // A scalar field on a regular grid, drawn over `rect` through a colour map.
@@ -98,6 +100,19 @@ struct TextItem {
   bool vertical = false;       // rotated 90° counter-clockwise (reads bottom to top)
   bool bold = false;           // titles only
   Rgba8 color{0, 0, 0, 255};
+  friend bool operator==(const TextItem&, const TextItem&) = default;
+};
+
+// A part of the picture that changes seldom while the rest moves (the dashboard's waterfall
+// gets a slice every few frames; its lines are most of the frame's triangles): its canvas and
+// text are drawn on the scene's background, clipped to `rect`, before every other layer. A
+// Renderer keeps the pixels it drew and, while a region's content is the same as then, copies
+// them instead of drawing it again (render/RegionCache.h). Later layers that reach into `rect`
+// are drawn over it, so a region should own its rectangle (render/SceneRegion.h builds one).
+struct SceneRegion {
+  PixelRect rect;  // [px], whole pixels
+  Canvas canvas;
+  std::vector<TextItem> texts;
 };
 
 struct Scene {
@@ -108,6 +123,7 @@ struct Scene {
   // at 1920 x 1080.
   int samples = 4;
   Rgba8 background{255, 255, 255, 255};
+  std::vector<SceneRegion> regions;
   Canvas underlay;
   std::vector<SurfaceLayer> surfaces;
   std::vector<FieldLayer> fields;

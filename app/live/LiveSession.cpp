@@ -215,7 +215,8 @@ class Session {
     j["frame_ms"] = {{"scene", costs_.scene.load() / n * 1e3}, {"panel", costs_.panel.load() / n * 1e3},
                      {"draw", costs_.draw.load() / n * 1e3},   {"readback", costs_.readback.load() / n * 1e3},
                      {"jpeg_per_frame_sent", costs_.jpeg.load() / std::max(1L, long(server_ ? server_->framesSent() : 1)) * 1e3},
-                     {"frames", costs_.frames.load()}, {"scene_reused", costs_.reused.load()}};
+                     {"frames", costs_.frames.load()}, {"scene_reused", costs_.reused.load()},
+                     {"regions_drawn", costs_.regionsDrawn.load()}, {"regions_reused", costs_.regionsReused.load()}};
     // The same parts in CPU time [ms per rendered frame]: the render thread's, and llvmpipe's
     // rasteriser threads' ("..._rasterisers"), which do most of the drawing while the render
     // thread waits; what the frames take from the simulation's cores.
@@ -959,6 +960,8 @@ class Session {
         const RenderTimes& rt = renderer->lastTimes();
         costs_.add(costs_.draw, rt.draw());
         costs_.add(costs_.readback, rt.readback.wall);
+        costs_.regionsDrawn.fetch_add(rt.regionsDrawn);
+        costs_.regionsReused.fetch_add(rt.regionsReused);
         costs_.add(costs_.cpu.sceneDraw, rt.scene.thread);
         costs_.add(costs_.cpu.sceneRasterisers, rt.scene.rasterisers);
         costs_.add(costs_.cpu.panelDraw, rt.overlay.thread);
@@ -1049,7 +1052,7 @@ class Session {
   // Sums of the render thread's work per rendered frame [s], read by the API.
   struct FrameCosts {
     std::atomic<double> scene{0}, panel{0}, draw{0}, readback{0}, jpeg{0};
-    std::atomic<long> frames{0}, reused{0};
+    std::atomic<long> frames{0}, reused{0}, regionsDrawn{0}, regionsReused{0};
     // The simulation thread's [s]: publishing frames, and the per-sample bookkeeping.
     std::atomic<double> publish{0}, samples{0};
     std::atomic<long> publishes{0};

@@ -6,6 +6,7 @@
 #include "render/DashboardFigure.h"
 #include "render/FieldFigure.h"
 #include "render/PlotFigures.h"
+#include "render/SceneRegion.h"
 #include "render/ThreeDFigures.h"
 #include "render/video/FrameOverlay.h"
 
@@ -98,7 +99,9 @@ Scene buildVideoFrameScene(const FontSet& fonts, const DashboardData& d, const V
                             filmSpec.name + ": pressure (" + cavitationModelName(filmSpec.model) + ")", spec.camera);
         break;
       case VideoFigure::Orbit: drawOrbitPlot(s, fonts, all, spec.orbit ? *spec.orbit : d.orbit); break;
-      case VideoFigure::Waterfall: drawWaterfall(s, fonts, all, d.waterfall, "Waterfall so far"); break;
+      case VideoFigure::Waterfall:  // a region, as on the dashboard: it changes only when a slice arrives
+        drawAsRegion(s, all, [&](Scene& part) { drawWaterfall(part, fonts, all, d.waterfall, "Waterfall so far"); });
+        break;
       case VideoFigure::Spectrogram: drawSpectrogram(s, fonts, all, d.waterfall, "Spectrogram so far"); break;
       case VideoFigure::Eccentricity: drawLinePlot(s, fonts, all, d.eccentricity); break;
       default: drawLinePlot(s, fonts, all, d.ringSpeedRatio); break;

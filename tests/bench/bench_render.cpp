@@ -56,8 +56,34 @@ void BM_DashboardLayout(benchmark::State& state) {
 }
 BENCHMARK(BM_DashboardLayout)->Unit(benchmark::kMillisecond);
 
-// Drawing a prepared scene and reading it back, without the layout.
+// The scene with its regions (the waterfall) drawn in the main canvas: the same picture,
+// nothing the Renderer could keep from the frame before.
+Scene withoutRegions(Scene s) {
+  for (SceneRegion& r : s.regions) {
+    s.canvas.vertices.insert(s.canvas.vertices.end(), r.canvas.vertices.begin(), r.canvas.vertices.end());
+    s.texts.insert(s.texts.end(), r.texts.begin(), r.texts.end());
+  }
+  s.regions.clear();
+  return s;
+}
+
+// Drawing a prepared scene and reading it back, without the layout; everything drawn.
 void BM_DashboardDrawAndReadBack(benchmark::State& state) {
+  const DashboardData data = dashboardExample(0.7);
+  const DashboardOptions options;
+  const Scene s = withoutRegions(buildDashboardScene(renderer().fonts(options.dpi), data, options));
+  Image frame;
+  renderer().render(s, frame);
+  for (auto _ : state) {
+    renderer().render(s, frame);
+    benchmark::DoNotOptimize(frame.rgba.data());
+  }
+}
+BENCHMARK(BM_DashboardDrawAndReadBack)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// The same while the waterfall has not changed (a live frame between two slices): its
+// pixels are copied from the frame before (render/RegionCache.h).
+void BM_DashboardDrawWaterfallKept(benchmark::State& state) {
   const DashboardData data = dashboardExample(0.7);
   const DashboardOptions options;
   const Scene s = buildDashboardScene(renderer().fonts(options.dpi), data, options);
@@ -68,7 +94,7 @@ void BM_DashboardDrawAndReadBack(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.rgba.data());
   }
 }
-BENCHMARK(BM_DashboardDrawAndReadBack)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_DashboardDrawWaterfallKept)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace rotorsim

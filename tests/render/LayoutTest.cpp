@@ -28,8 +28,11 @@ Box textBox(const FontSet& fonts, const TextItem& t) {
 }
 
 void expectTextsInsideAndApart(const FontSet& fonts, const Scene& s, const std::string& what) {
+  // The scene's texts and its regions' (the dashboard's waterfall), all in one picture.
+  std::vector<TextItem> texts = s.texts;
+  for (const SceneRegion& r : s.regions) texts.insert(texts.end(), r.texts.begin(), r.texts.end());
   std::vector<Box> boxes;
-  for (const TextItem& t : s.texts) {
+  for (const TextItem& t : texts) {
     const Box b = textBox(fonts, t);
     EXPECT_GE(b.x0, -1) << what << ": \"" << t.text << "\" cut off on the left";
     EXPECT_GE(b.y0, -1) << what << ": \"" << t.text << "\" cut off at the top";
@@ -44,7 +47,7 @@ void expectTextsInsideAndApart(const FontSet& fonts, const Scene& s, const std::
       const Box& a = boxes[i];
       const Box& b = boxes[j];
       const float ox = std::min(a.x1, b.x1) - std::max(a.x0, b.x0), oy = std::min(a.y1, b.y1) - std::max(a.y0, b.y0);
-      EXPECT_FALSE(ox > slack && oy > slack) << what << ": \"" << s.texts[i].text << "\" overlaps \"" << s.texts[j].text
+      EXPECT_FALSE(ox > slack && oy > slack) << what << ": \"" << texts[i].text << "\" overlaps \"" << texts[j].text
                                              << "\"";
     }
 }

@@ -18,15 +18,17 @@ const FontSet& fonts1080() {
   return f;
 }
 
-bool hasText(const Scene& s, const std::string& prefix) {
-  return std::any_of(s.texts.begin(), s.texts.end(), [&](const TextItem& t) { return t.text.rfind(prefix, 0) == 0; });
-}
-
+// In the scene's texts or its regions' (the waterfall is one).
 const TextItem* findText(const Scene& s, const std::string& prefix) {
   for (const TextItem& t : s.texts)
     if (t.text.rfind(prefix, 0) == 0) return &t;
+  for (const SceneRegion& r : s.regions)
+    for (const TextItem& t : r.texts)
+      if (t.text.rfind(prefix, 0) == 0) return &t;
   return nullptr;
 }
+
+bool hasText(const Scene& s, const std::string& prefix) { return findText(s, prefix) != nullptr; }
 
 VideoFrameSpec spec(VideoFigure figure) {
   VideoFrameSpec s;
