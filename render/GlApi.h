@@ -29,6 +29,7 @@ namespace rotorsim {
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                           \
   X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                                 \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)                 \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                       \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                   \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                                 \
   X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                               \

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "render/OverlayLayer.h"
 #include "render/RegionCache.h"
 #include "render/RenderTarget.h"
 #include "render/ShaderProgram.h"
@@ -34,6 +35,7 @@ struct Renderer::Impl {
   std::map<const ImFontAtlas*, GLuint> overlayAtlases;
   std::unique_ptr<RenderTarget> target;
   std::vector<std::unique_ptr<RegionCache>> regionCaches;  // per scene region, for `target`
+  std::unique_ptr<OverlayLayer> overlayLayer;               // of `target`'s size
 
   Impl(const GlApi& g, int s)
       : gl(g), samples(s),
@@ -250,6 +252,52 @@ struct Renderer::Impl {
 
   static PixelRect whole(const Scene& s) { return {0, 0, float(s.width), float(s.height)}; }
 
+  // The overlay through its layer: the changed rectangles drawn again on transparent black,
+  // then the layer laid over the frame (premultiplied "over") within its bounds. Returns the
+  // pixels drawn again.
+  double drawLayered(const ImDrawData& data, GLuint atlas, const Scene& s) {
+    if (!overlayLayer) overlayLayer = std::make_unique<OverlayLayer>(gl, target->width(), target->height());
+    OverlayLayer& layer = *overlayLayer;
+    double redrawn = 0;
+    for (const PixelRect& dirty : layer.update(data)) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, layer.framebuffer());
+      gl.Enable(GL_SCISSOR_TEST);
+      gl.Scissor(GLint(dirty.x0), GLint(s.height - dirty.y1), GLsizei(dirty.width()), GLsizei(dirty.height()));
+      gl.ClearColor(0, 0, 0, 0);
+      gl.Clear(GL_COLOR_BUFFER_BIT);
+      gl.Disable(GL_SCISSOR_TEST);
+      renderImGui(&data, atlas, s, dirty);
+      redrawn += double(dirty.width()) * dirty.height();
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, target->framebuffer());
+    const PixelRect b = layer.bounds();
+    if (!(b.x1 > b.x0 && b.y1 > b.y0)) return redrawn;
+    // One quad of ImDrawVerts through the ImGui shader (white: the texel as it is); the
+    // layer's row 0 is GL's bottom row.
+    const float W = float(s.width), H = float(s.height);
+    const ImU32 white = IM_COL32(255, 255, 255, 255);
+    auto v = [&](float x, float y) { return ImDrawVert{ImVec2(x, y), ImVec2(x / W, 1 - y / H), white}; };
+    const ImDrawVert quad[6] = {v(b.x0, b.y0), v(b.x1, b.y0), v(b.x1, b.y1), v(b.x0, b.y0), v(b.x1, b.y1), v(b.x0, b.y1)};
+    imgui.use();
+    setViewport(imgui, s);
+    gl.Uniform1i(imgui.uniform("fontAtlas"), 0);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, layer.texture());
+    gl.BindVertexArray(vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STREAM_DRAW);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(ImDrawVert), reinterpret_cast<void*>(offsetof(ImDrawVert, pos)));
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(ImDrawVert), reinterpret_cast<void*>(offsetof(ImDrawVert, uv)));
+    gl.EnableVertexAttribArray(2);
+    gl.VertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(ImDrawVert), reinterpret_cast<void*>(offsetof(ImDrawVert, col)));
+    gl.BlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied
+    gl.DrawArrays(GL_TRIANGLES, 0, 6);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    return redrawn;
+  }
+
   // Region k of the scene: its kept pixels if they show the same content, else drawn on the
   // background (cleared just before) within its rectangle and kept.
   void drawRegion(std::size_t k, const Scene& s, RenderTimes& times) {
@@ -343,6 +391,7 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
   if (!r.target || r.target->width() != scene.width || r.target->height() != scene.height ||
       r.target->requestedSamples() != samples) {
     r.regionCaches.clear();
+    r.overlayLayer.reset();
     r.target = std::make_unique<RenderTarget>(gl, scene.width, scene.height, samples);
   }
   r.target->bind();
@@ -353,6 +402,7 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
   gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   const bool withOverlay = overlay.drawData && overlay.atlas;
   times_.regionsDrawn = times_.regionsReused = 0;
+  times_.overlayRedrawnPx = 0;
   if (!(sameScene && withOverlay && r.target->restoreScene())) {
     gl.ClearColor(scene.background.r / 255.0f, scene.background.g / 255.0f, scene.background.b / 255.0f,
                   scene.background.a / 255.0f);
@@ -372,7 +422,11 @@ void Renderer::render(const Scene& scene, const ImGuiOverlay& overlay, Image& ou
     gl.Finish();
     t1 = meter_.now();
     // Straight "over" for the panel's own colours, as ImGui's backends blend.
-    r.renderImGui(overlay.drawData, r.overlayAtlas(*overlay.atlas), scene, Impl::whole(scene));
+    const GLuint atlas = r.overlayAtlas(*overlay.atlas);
+    if (overlay.layered)
+      times_.overlayRedrawnPx = r.drawLayered(*overlay.drawData, atlas, scene);
+    else
+      r.renderImGui(overlay.drawData, atlas, scene, Impl::whole(scene));
   }
   gl.Finish();  // the read-back waits for it anyway; here it splits the time
   const CpuSample t2 = meter_.now();

@@ -23,6 +23,9 @@ namespace rotorsim {
 struct ImGuiOverlay {
   const ImDrawData* drawData = nullptr;
   ImFontAtlas* atlas = nullptr;  // uploaded once per atlas, kept for the Renderer's life
+  // Kept as a layer between frames, only what changed drawn again (render/OverlayLayer.h);
+  // false: every triangle blended straight onto the scene (the reference the tests compare with).
+  bool layered = true;
 };
 
 // One part of a render [s]: wall time, the render thread's CPU and llvmpipe's rasteriser
@@ -37,6 +40,7 @@ struct RenderPart {
 struct RenderTimes {
   RenderPart scene, overlay, readback;
   int regionsDrawn = 0, regionsReused = 0;  // scene regions drawn, and copied from the last frame's
+  double overlayRedrawnPx = 0;  // pixels of the overlay layer drawn again (its changed rectangle)
   double draw() const { return scene.wall + overlay.wall; }
 };
 

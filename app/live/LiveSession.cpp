@@ -216,7 +216,8 @@ class Session {
                      {"draw", costs_.draw.load() / n * 1e3},   {"readback", costs_.readback.load() / n * 1e3},
                      {"jpeg_per_frame_sent", costs_.jpeg.load() / std::max(1L, long(server_ ? server_->framesSent() : 1)) * 1e3},
                      {"frames", costs_.frames.load()}, {"scene_reused", costs_.reused.load()},
-                     {"regions_drawn", costs_.regionsDrawn.load()}, {"regions_reused", costs_.regionsReused.load()}};
+                     {"regions_drawn", costs_.regionsDrawn.load()}, {"regions_reused", costs_.regionsReused.load()},
+                     {"overlay_redrawn_px", costs_.overlayRedrawnPx.load() / n}};
     // The same parts in CPU time [ms per rendered frame]: the render thread's, and llvmpipe's
     // rasteriser threads' ("..._rasterisers"), which do most of the drawing while the render
     // thread waits; what the frames take from the simulation's cores.
@@ -962,6 +963,7 @@ class Session {
         costs_.add(costs_.readback, rt.readback.wall);
         costs_.regionsDrawn.fetch_add(rt.regionsDrawn);
         costs_.regionsReused.fetch_add(rt.regionsReused);
+        costs_.add(costs_.overlayRedrawnPx, rt.overlayRedrawnPx);
         costs_.add(costs_.cpu.sceneDraw, rt.scene.thread);
         costs_.add(costs_.cpu.sceneRasterisers, rt.scene.rasterisers);
         costs_.add(costs_.cpu.panelDraw, rt.overlay.thread);
@@ -1051,7 +1053,7 @@ class Session {
   LiveTimeline timeline_;
   // Sums of the render thread's work per rendered frame [s], read by the API.
   struct FrameCosts {
-    std::atomic<double> scene{0}, panel{0}, draw{0}, readback{0}, jpeg{0};
+    std::atomic<double> scene{0}, panel{0}, draw{0}, readback{0}, jpeg{0}, overlayRedrawnPx{0};
     std::atomic<long> frames{0}, reused{0}, regionsDrawn{0}, regionsReused{0};
     // The simulation thread's [s]: publishing frames, and the per-sample bookkeeping.
     std::atomic<double> publish{0}, samples{0};

@@ -3,6 +3,10 @@
 // picture must be the one a full redraw gives, byte for byte: the same scene, the same panel.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
 #include "app/live/LivePanel.h"
 #include "render/Renderer.h"
 #include "render/SyntheticData.h"
@@ -81,6 +85,70 @@ TEST(SceneReuse, KeptWaterfallUnderANewSceneAndThePanelEqualsAFullRedraw) {
     ASSERT_EQ(frame.width, expected.width);
     EXPECT_TRUE(frame.rgba == expected.rgba) << "frame " << k;
   }
+}
+
+// The panel is kept as a layer and only its changed rectangle drawn again (render/OverlayLayer.h).
+// Frame after frame (the time moving, a read-out appearing, paused with a message), the
+// picture is the one a renderer drawing the whole layer afresh gives, byte for byte, and the
+// panel drawn straight onto the scene to within the rounding of the blends.
+TEST(SceneReuse, PanelLayerRedrawnWhereItChangedEqualsAFreshOne) {
+  Renderer renderer(ContextBackend::Auto, 4);
+  LivePanel panel;
+  const DashboardData d = dashboardExample(0.6);
+  VideoFrameSpec spec;
+  spec.width = 1280;
+  spec.height = 720;
+  spec.startSpeed = 333;
+  spec.endSpeed = 3000;
+  const Scene scene = buildVideoFrameScene(renderer.fonts(videoFrameDpi(spec.height)), d, spec);
+  PanelView view;
+  view.model = view.nextModel = "two-phase";
+  view.films = {"B1.inner", "B1.outer", "B2.inner", "B2.outer"};
+  view.status = "running";
+  view.rotorSpeed = 400;  // three digits throughout: the same number of glyphs
+  InputFrame pointer;
+  pointer.mouseX = 900;
+  pointer.mouseY = 200;
+  for (int k = 0; k < 3; ++k) panel.frame(pointer, spec.width, spec.height, 1.0 / 30, view);  // settled size
+  Image frame, fresh, straight;
+  renderer.render(scene, panel.overlay(), frame);
+  const double whole = renderer.lastTimes().overlayRedrawnPx;
+  EXPECT_GT(whole, 0);
+  for (int k = 0; k < 5; ++k) {
+    view.time += 1.234e-3;
+    view.rotorSpeed += 7;
+    if (k == 2) view.readout = "p = 0.345 MPa (3.45 bar)";
+    if (k == 3) view.paused = true, view.message = "wrote snapshot-1.png";
+    panel.frame(pointer, spec.width, spec.height, 1.0 / 30, view);
+    renderer.render(scene, panel.overlay(), frame, true);
+    const double redrawn = renderer.lastTimes().overlayRedrawnPx;
+    if (k < 2) {  // only the time line changed
+      EXPECT_GT(redrawn, 0) << k;
+      EXPECT_LT(redrawn, 0.25 * whole) << k;
+    }
+    Renderer other(ContextBackend::Auto, 4);  // its layer drawn whole
+    other.render(scene, panel.overlay(), fresh);
+    ASSERT_EQ(frame.rgba.size(), fresh.rgba.size());
+    EXPECT_TRUE(frame.rgba == fresh.rgba) << "frame " << k;
+    ImGuiOverlay direct = panel.overlay();
+    direct.layered = false;
+    other.render(scene, direct, straight);
+    int worst = 0;
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < frame.rgba.size(); ++i) {
+      const int e = std::abs(int(frame.rgba[i]) - int(straight.rgba[i]));
+      worst = std::max(worst, e);
+      off += e > 1;
+    }
+    EXPECT_LE(worst, 2) << "frame " << k;
+    EXPECT_LT(off, frame.rgba.size() / 1000) << "frame " << k;
+    if (k == 0) std::printf("layered against straight: at most %d levels, %zu channel values off by > 1\n", worst, off);
+  }
+  // Nothing changed: nothing drawn again, the same picture.
+  const Image before = frame;
+  renderer.render(scene, panel.overlay(), frame, true);
+  EXPECT_EQ(renderer.lastTimes().overlayRedrawnPx, 0);
+  EXPECT_TRUE(frame.rgba == before.rgba);
 }
 
 }  // namespace
