@@ -29,7 +29,13 @@ namespace rotorsim::app {
 namespace {
 
 std::atomic<bool> stopRequested{false};
-extern "C" void onSigint(int) { stopRequested.store(true); }
+// The signal that asked the run to stop: SIGINT (Ctrl-C), or SIGTERM (what `timeout`, `kill`
+// and a batch scheduler at the end of a job's time send first); 0 for requestStop().
+std::atomic<int> stopSignal{0};
+extern "C" void onRunStopSignal(int signal) {
+  stopSignal.store(signal);
+  stopRequested.store(true);
+}
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
@@ -247,7 +253,9 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
 
   // --- integrate sample by sample ------------------------------------------------------
   stopRequested.store(false);
-  auto previous = std::signal(SIGINT, onSigint);
+  stopSignal.store(0);
+  auto previous = std::signal(SIGINT, onRunStopSignal);
+  auto previousTerm = std::signal(SIGTERM, onRunStopSignal);
   std::string status = "complete";
   int exitCode = 0;
   auto lastProgress = Clock::now();
@@ -259,8 +267,9 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
   try {
     for (k = k0 + 1; k <= lastSample; ++k) {
       if (stopRequested.load()) {
-        status = fmt::format("interrupted: stopped by the user (Ctrl-C) at t = {:.6f} s", sim.time());
-        exitCode = 130;
+        const bool term = stopSignal.load() == SIGTERM;
+        status = fmt::format("interrupted: stopped by {} at t = {:.6f} s", term ? "SIGTERM" : "the user (Ctrl-C)", sim.time());
+        exitCode = term ? 143 : 130;  // 128 + the signal, as a shell reports it
         break;
       }
       if (o.stopRequest) {
@@ -298,6 +307,7 @@ RunJobResult runRunUpJob(const RunJobOptions& o) {
     exitCode = 1;
   }
   std::signal(SIGINT, previous);
+  std::signal(SIGTERM, previousTerm);
   std::string videoNote;
   if (video) {
     // The frames so far are a playable file whatever happened.

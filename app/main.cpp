@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer("Exit codes: 0 done; 1 a failure (a solver that does not converge, a full disk, no memory; "
              "compare: images differ); 2 bad input (one line naming the option or file:line: key); "
-             "130 run stopped by Ctrl-C.");
+             "130 run stopped by Ctrl-C, 143 by SIGTERM (both keep what was computed).");
 
   rotorsim::app::CommandAction run;
   rotorsim::app::registerFilmCommand(app, run);

@@ -5,7 +5,8 @@
 #  2. the same input gives the same timeseries.csv, byte for byte (17 significant digits);
 #  3. a run stopped at 10 ms and continued with --resume to 20 ms equals the uninterrupted run;
 #  4. 200 ms of run-up go through `rotorsim analyze`: a complete analysis.json and figures;
-#  5. Ctrl-C (SIGINT) stops a run with exit code 130, status "interrupted" and a readable file.
+#  5. Ctrl-C (SIGINT) stops a run with exit code 130, status "interrupted" and a readable file;
+#     SIGTERM the same way with exit code 143.
 #   run_checks.sh ROTORSIM CONFIG_WITH_5MS_CHECKPOINTS WORKDIR
 set -e
 rs="$1"; cfg="$2"; w="$3"
@@ -46,4 +47,14 @@ set -e
 [ "$code" -eq 130 ] || { echo "Ctrl-C gave exit code $code, expected 130"; exit 1; }
 grep -q '"status": "interrupted' "$w/d/summary.json" || { echo "no interrupted status"; cat "$w/d/summary.json"; exit 1; }
 "$rs" render --input "$w/d/run.h5" --figure ring-speed --out "$w/ring_d.png" > /dev/null
+# SIGTERM (kill, timeout, a batch scheduler) stops it the same way, with exit code 143.
+"$rs" run "$cfg" --duration 2 --out "$w/t" --quiet &
+pid=$!
+sleep 6
+kill -TERM $pid
+set +e
+wait $pid; code=$?
+set -e
+[ "$code" -eq 143 ] || { echo "SIGTERM gave exit code $code, expected 143"; exit 1; }
+grep -q '"status": "interrupted: stopped by SIGTERM' "$w/t/summary.json" || { echo "no SIGTERM status"; cat "$w/t/summary.json"; exit 1; }
 echo "run checks passed"
