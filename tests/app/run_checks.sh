@@ -37,24 +37,21 @@ for key in whip_ranges_Hz whip_frequencies_Hz synchronous_resonance_Hz lubricant
 done
 n=$(ls "$w/e"/*.png | wc -l)
 [ "$n" -ge 5 ] || { echo "analyze wrote $n figures"; cat "$w/analyze.log"; exit 1; }
-"$rs" run "$cfg" --duration 2 --out "$w/d" --quiet &
-pid=$!
-sleep 6
-kill -INT $pid
-set +e
-wait $pid; code=$?
-set -e
-[ "$code" -eq 130 ] || { echo "Ctrl-C gave exit code $code, expected 130"; exit 1; }
-grep -q '"status": "interrupted' "$w/d/summary.json" || { echo "no interrupted status"; cat "$w/d/summary.json"; exit 1; }
+# stop_run SIGNAL EXIT_CODE STATUS DIR: a 2 s run-up stopped by SIGNAL after 6 s of wall time
+# ends with EXIT_CODE and a summary.json whose status starts with STATUS.
+stop_run() {
+  "$rs" run "$cfg" --duration 2 --out "$4" --quiet &
+  pid=$!
+  sleep 6
+  kill -"$1" $pid
+  set +e
+  wait $pid; code=$?
+  set -e
+  [ "$code" -eq "$2" ] || { echo "SIG$1 gave exit code $code, expected $2"; exit 1; }
+  grep -q "\"status\": \"$3" "$4/summary.json" || { echo "no status '$3'"; cat "$4/summary.json"; exit 1; }
+}
+stop_run INT 130 "interrupted: stopped by the user" "$w/d"
 "$rs" render --input "$w/d/run.h5" --figure ring-speed --out "$w/ring_d.png" > /dev/null
 # SIGTERM (kill, timeout, a batch scheduler) stops it the same way, with exit code 143.
-"$rs" run "$cfg" --duration 2 --out "$w/t" --quiet &
-pid=$!
-sleep 6
-kill -TERM $pid
-set +e
-wait $pid; code=$?
-set -e
-[ "$code" -eq 143 ] || { echo "SIGTERM gave exit code $code, expected 143"; exit 1; }
-grep -q '"status": "interrupted: stopped by SIGTERM' "$w/t/summary.json" || { echo "no SIGTERM status"; cat "$w/t/summary.json"; exit 1; }
+stop_run TERM 143 "interrupted: stopped by SIGTERM" "$w/t"
 echo "run checks passed"
