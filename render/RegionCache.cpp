@@ -1,5 +1,7 @@
 #include "render/RegionCache.h"
 
+#include "render/RenderTarget.h"
+
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -7,14 +9,7 @@
 namespace rotorsim {
 
 RegionCache::RegionCache(const GlApi& gl, int width, int height) : gl_(gl), width_(width), height_(height) {
-  gl_.GenRenderbuffers(1, &color_);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, color_);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width, height);
-  gl_.GenFramebuffers(1, &fbo_);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("region cache framebuffer incomplete");
+  makeColorTarget(gl_, width, height, fbo_, color_, "region cache");
 }
 
 RegionCache::~RegionCache() {

@@ -38,26 +38,25 @@ RenderTarget::RenderTarget(const GlApi& gl, int width, int height, int samples)
     rowBuffer_.resize(std::size_t(width) * 4);
     return;
   }
-  makeColorTarget(resolveFbo_, resolveColor_, "resolve");
+  makeColorTarget(gl_, width_, height_, resolveFbo_, resolveColor_, "resolve");
   gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
   rowBuffer_.resize(std::size_t(width) * 4);
 }
 
-// A single-sample RGBA8 colour buffer of the target's size with its framebuffer, left bound.
-void RenderTarget::makeColorTarget(GLuint& fbo, GLuint& color, const char* what) {
-  gl_.GenRenderbuffers(1, &color);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, color);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width_, height_);
-  gl_.GenFramebuffers(1, &fbo);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+void makeColorTarget(const GlApi& gl, int width, int height, GLuint& fbo, GLuint& color, const char* what) {
+  gl.GenRenderbuffers(1, &color);
+  gl.BindRenderbuffer(GL_RENDERBUFFER, color);
+  gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width, height);
+  gl.GenFramebuffers(1, &fbo);
+  gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+  if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error(std::string(what) + " framebuffer incomplete");
 }
 
 void RenderTarget::keepScene() {
   if (samples_ != 1) return;
-  if (!keptFbo_) makeColorTarget(keptFbo_, keptColor_, "kept-scene");
+  if (!keptFbo_) makeColorTarget(gl_, width_, height_, keptFbo_, keptColor_, "kept-scene");
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
   gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, keptFbo_);
   gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

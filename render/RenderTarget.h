@@ -6,6 +6,11 @@
 
 namespace rotorsim {
 
+// A single-sample RGBA8 colour renderbuffer of width x height with its framebuffer, left
+// bound; throws naming `what` if the framebuffer is incomplete. The resolve and kept-scene
+// buffers here, and render/RegionCache's copy of a region.
+void makeColorTarget(const GlApi& gl, int width, int height, GLuint& fbo, GLuint& color, const char* what);
+
 class RenderTarget {
  public:
   // samples is clamped to GL_MAX_SAMPLES (4 on llvmpipe); 1 = no multisampling.
@@ -29,7 +34,6 @@ class RenderTarget {
   int requestedSamples() const { return requested_; }
 
  private:
-  void makeColorTarget(GLuint& fbo, GLuint& color, const char* what);
   const GlApi& gl_;
   int width_, height_, samples_, requested_;
   GLuint msFbo_ = 0, msColor_ = 0, msDepth_ = 0;

@@ -278,8 +278,7 @@ void RunUpSystem::runJob(void* context, int b) {
 // is the accepted film itself and its base solve would only repeat that solve).
 bool RunUpSystem::jacobianFromAcceptedSolve() const {
   if (settings_.filmJacobian != "exact") return false;
-  return settings_.filmJacobianPoint == "accepted" || settings_.model == CavitationModel::HalfSommerfeld ||
-         settings_.model == CavitationModel::ShortBearing;
+  return settings_.filmJacobianPoint == "accepted" || !filmsHaveHistory();
 }
 
 bool RunUpSystem::solveBearings(Stage stage, FilmSolve how, double t, std::span<const double> y, double dt) {
@@ -345,9 +344,12 @@ void RunUpSystem::reducedUnbalance(Eigen::VectorXd& q) const {
 
 // "whole-step" films (RunUpSettings::filmStages): every stage of this attempt, its start
 // included, sees the films advanced over the whole step h from the accepted history.
+bool RunUpSystem::filmsHaveHistory() const {
+  return settings_.model != CavitationModel::HalfSommerfeld && settings_.model != CavitationModel::ShortBearing;
+}
+
 bool RunUpSystem::beginAttempt(double h) {
-  const bool history = settings_.model == CavitationModel::TwoPhase || settings_.model == CavitationModel::Elrod;
-  attemptStep_ = settings_.filmStages == "whole-step" && history ? h : 0.0;
+  attemptStep_ = settings_.filmStages == "whole-step" && filmsHaveHistory() ? h : 0.0;
   return attemptStep_ > 0.0;
 }
 

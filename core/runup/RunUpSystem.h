@@ -158,6 +158,9 @@ class RunUpSystem : public OdeSystem {
   void contactTerms(const Bearing& br, const BodyMotion& journal, const BodyMotion& ring, ContactLoad& inner,
                     ContactLoad& outer) const;
   bool jacobianFromAcceptedSolve() const;
+  // Two-phase and Elrod films carry a lubricant-fraction history; half-Sommerfeld and the
+  // short-bearing closed form are functions of the state alone.
+  bool filmsHaveHistory() const;
   bool exactFilmJacobian(double t, std::span<const double> y, double dt, Eigen::Map<Eigen::MatrixXd>& jac);
   bool finiteDifferenceFilmJacobian(double t, std::span<const double> y, double dt, Eigen::Map<Eigen::MatrixXd>& jac);
   void updateConditions(double t, std::span<const double> y);

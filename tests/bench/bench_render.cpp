@@ -2,6 +2,7 @@
 // far, current values) laid out, drawn on OSMesa/llvmpipe and read back. Goal < 25 ms.
 //   build/bin/bench_render --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // The Renderer (context, shaders, font atlas) is made once, as the render thread does.
+#include <utility>
 #include <benchmark/benchmark.h>
 
 #include "render/DashboardFigure.h"
@@ -67,11 +68,12 @@ Scene withoutRegions(Scene s) {
   return s;
 }
 
-// Drawing a prepared scene and reading it back, without the layout; everything drawn.
-void BM_DashboardDrawAndReadBack(benchmark::State& state) {
+// Draws a prepared dashboard scene and reads it back, without the layout, in a loop.
+void drawDashboard(benchmark::State& state, bool keepRegions) {
   const DashboardData data = dashboardExample(0.7);
   const DashboardOptions options;
-  const Scene s = withoutRegions(buildDashboardScene(renderer().fonts(options.dpi), data, options));
+  Scene s = buildDashboardScene(renderer().fonts(options.dpi), data, options);
+  if (!keepRegions) s = withoutRegions(std::move(s));
   Image frame;
   renderer().render(s, frame);
   for (auto _ : state) {
@@ -79,21 +81,14 @@ void BM_DashboardDrawAndReadBack(benchmark::State& state) {
     benchmark::DoNotOptimize(frame.rgba.data());
   }
 }
+
+// Everything drawn.
+void BM_DashboardDrawAndReadBack(benchmark::State& state) { drawDashboard(state, false); }
 BENCHMARK(BM_DashboardDrawAndReadBack)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The same while the waterfall has not changed (a live frame between two slices): its
 // pixels are copied from the frame before (render/RegionCache.h).
-void BM_DashboardDrawWaterfallKept(benchmark::State& state) {
-  const DashboardData data = dashboardExample(0.7);
-  const DashboardOptions options;
-  const Scene s = buildDashboardScene(renderer().fonts(options.dpi), data, options);
-  Image frame;
-  renderer().render(s, frame);
-  for (auto _ : state) {
-    renderer().render(s, frame);
-    benchmark::DoNotOptimize(frame.rgba.data());
-  }
-}
+void BM_DashboardDrawWaterfallKept(benchmark::State& state) { drawDashboard(state, true); }
 BENCHMARK(BM_DashboardDrawWaterfallKept)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace

@@ -15,15 +15,21 @@
 namespace rotorsim::app {
 namespace {
 
+// A dashboard frame of the paper's run-up (333 -> 3000 Hz) at width x height.
+VideoFrameSpec paperFrameSpec(int width, int height) {
+  VideoFrameSpec spec;
+  spec.width = width;
+  spec.height = height;
+  spec.startSpeed = 333;
+  spec.endSpeed = 3000;
+  return spec;
+}
+
 TEST(SceneReuse, PanelOverTheKeptSceneEqualsAFullRedraw) {
   Renderer renderer(ContextBackend::Auto, 4);  // as the live render thread makes it
   LivePanel panel;
   const DashboardData d = dashboardExample(0.6);
-  VideoFrameSpec spec;
-  spec.width = 960;
-  spec.height = 540;
-  spec.startSpeed = 333;
-  spec.endSpeed = 3000;
+  const VideoFrameSpec spec = paperFrameSpec(960, 540);
   const Scene scene = buildVideoFrameScene(renderer.fonts(videoFrameDpi(spec.height)), d, spec);
   PanelView view;
   view.time = d.time;
@@ -55,11 +61,7 @@ TEST(SceneReuse, KeptWaterfallUnderANewSceneAndThePanelEqualsAFullRedraw) {
   Renderer renderer(ContextBackend::Auto, 4), other(ContextBackend::Auto, 4);
   LivePanel panel;
   DashboardData d = dashboardExample(0.6);
-  VideoFrameSpec spec;
-  spec.width = 1280;
-  spec.height = 720;
-  spec.startSpeed = 333;
-  spec.endSpeed = 3000;
+  const VideoFrameSpec spec = paperFrameSpec(1280, 720);
   PanelView view;
   view.model = view.nextModel = "two-phase";
   InputFrame pointer;
@@ -95,11 +97,7 @@ TEST(SceneReuse, PanelLayerRedrawnWhereItChangedEqualsAFreshOne) {
   Renderer renderer(ContextBackend::Auto, 4);
   LivePanel panel;
   const DashboardData d = dashboardExample(0.6);
-  VideoFrameSpec spec;
-  spec.width = 1280;
-  spec.height = 720;
-  spec.startSpeed = 333;
-  spec.endSpeed = 3000;
+  const VideoFrameSpec spec = paperFrameSpec(1280, 720);
   const Scene scene = buildVideoFrameScene(renderer.fonts(videoFrameDpi(spec.height)), d, spec);
   PanelView view;
   view.model = view.nextModel = "two-phase";
