@@ -84,34 +84,16 @@ std::string configTrailer(const RotorConfig& config, const std::string& model, d
 // input (the file's /meta would no longer describe its data); so is a damaged file (channels
 // of different lengths: readRunFile names it).
 RotorConfig recordedConfig(const RunJobOptions& o, const std::string& runFile, const RunData& run) {
-  const std::string& stored = run.meta.configToml;
-  const std::size_t cut = std::min(stored.find(kTrailerConfig), stored.find(kTrailerModel));
-  const std::string text = stored.substr(0, cut);
-  std::string source = fmt::format("{} (recorded config)", runFile);
-  if (const std::size_t at = stored.find(kTrailerConfig); at != std::string::npos) {
-    const std::size_t from = at + std::strlen(kTrailerConfig);
-    source = stored.substr(from, stored.find('\n', from) - from);
-  }
-  RotorConfig config;
-  if (!o.config.empty()) {
-    config = readRotorConfig(o.config);
-    if (config.text != text)
-      throw InputError(fmt::format("run: --resume {}: {} is not the config this run was made with (run.h5 keeps "
-                                   "its own: resume without a config)",
-                                   o.out, o.config));
-  } else {
-    const RotorConfig builtIn = defaultRotorConfig();
-    config = text == builtIn.text ? builtIn : parseRotorConfig(text, source);
-  }
-  CavitationModel model{};
-  if (!parseCavitationModel(run.meta.model, model))
-    throw InputError(fmt::format("{}: /meta model = \"{}\": not a cavitation model of this program", runFile,
-                                 run.meta.model));
+  RotorConfig config = configOfRecordedRun(runFile, run);
+  if (!o.config.empty() && readRotorConfig(o.config).text != config.text)
+    throw InputError(fmt::format("run: --resume {}: {} is not the config this run was made with (run.h5 keeps "
+                                 "its own: resume without a config)",
+                                 o.out, o.config));
+  const CavitationModel model = config.runUp.model;
   if (o.model && *o.model != model)
     throw InputError(fmt::format("run: --resume {} --model = {}: the run was made with the {} model (resume without "
                                  "--model)",
                                  o.out, cavitationModelName(*o.model), run.meta.model));
-  config.runUp.model = model;
   if (o.fieldInterval && std::fabs(*o.fieldInterval - run.layout.fieldInterval) > 1e-12)
     throw InputError(fmt::format("run: --resume {} --fields-every = {:g}: the run records fields every {:g} ms "
                                  "(resume without --fields-every)",
@@ -125,6 +107,25 @@ struct FilmMinimum {
 };
 
 }  // namespace
+
+// The config a run file was made with (run.h5 keeps its own text in /meta, the source it came
+// from after a trailer) and its model.
+RotorConfig configOfRecordedRun(const std::string& runFile, const RunData& run) {
+  const std::string& stored = run.meta.configToml;
+  const std::size_t cut = std::min(stored.find(kTrailerConfig), stored.find(kTrailerModel));
+  const std::string text = stored.substr(0, cut);
+  std::string source = fmt::format("{} (recorded config)", runFile);
+  if (const std::size_t at = stored.find(kTrailerConfig); at != std::string::npos) {
+    const std::size_t from = at + std::strlen(kTrailerConfig);
+    source = stored.substr(from, stored.find('\n', from) - from);
+  }
+  const RotorConfig builtIn = defaultRotorConfig();
+  RotorConfig config = text == builtIn.text ? builtIn : parseRotorConfig(text, source);
+  if (!parseCavitationModel(run.meta.model, config.runUp.model))
+    throw InputError(fmt::format("{}: /meta model = \"{}\": not a cavitation model of this program", runFile,
+                                 run.meta.model));
+  return config;
+}
 
 void requestStop() { stopRequested.store(true); }
 bool stopRequestedByUser() { return stopRequested.load(); }

@@ -11,7 +11,9 @@
 #include <string>
 
 #include "app/video/VideoOptions.h"
+#include "core/config/RotorConfig.h"
 #include "core/film/FilmSpec.h"
+#include "core/record/RunData.h"
 #include "core/runup/RunUpSimulation.h"
 
 namespace rotorsim::app {
@@ -48,6 +50,10 @@ struct RunJobResult {
 // Bad input (config, options, unwritable folder, nothing to resume) throws InputError before
 // anything is computed.
 RunJobResult runRunUpJob(const RunJobOptions& options);
+
+// The config a run file was made with: its own copy in /meta (the source it came from in its
+// trailer) and its model. InputError naming the file if the model is not one of this program.
+RotorConfig configOfRecordedRun(const std::string& runFile, const RunData& run);
 
 // Asks a running job to stop after the current sample (what SIGINT does).
 void requestStop();

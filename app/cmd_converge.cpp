@@ -12,6 +12,9 @@
 //          lengths is a poor W-matrix: it makes the error control, not the step, the limit);
 //          h_k = the level's mean accepted step over the window
 //   both   both at once; h_k = 2^-k (the grid's ratio)
+// With --from RUN the state at T0 is that recorded in RUN/run.h5 at the sample T0
+// (core/runup/RecordedState.h) and the config is the run's own: a late window of a run
+// already made costs only its levels.
 // Every level starts from the same state at T0 with its films stationary there
 // (RunUpSimulation::startAt): a film history cannot be carried between grids without
 // inventing the cavitated regions' lubricant content, so none is carried on any level, and
@@ -22,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -29,11 +33,14 @@
 
 #include "app/Commands.h"
 #include "app/RunNumerics.h"
+#include "app/RunUpJob.h"
 #include "app/WorkerPool.h"
 #include "core/InputError.h"
 #include "core/config/RotorConfig.h"
+#include "core/io/RunFile.h"
 #include "core/numerics/GridConvergenceIndex.h"
 #include "core/post/WindowOutputs.h"
+#include "core/runup/RecordedState.h"
 #include "core/runup/RunUpSimulation.h"
 #include "render/ConvergenceFigure.h"
 #include "render/Png.h"
@@ -90,7 +97,7 @@ bool parseWindow(const std::string& text, double& t0, double& t1) {
 }
 
 struct Options {
-  std::string config, model, window, refine = "both", out = "converge";
+  std::string config, from, model, window, refine = "both", out = "converge";
   int levels = 3, threads = 0;
   bool quiet = false;
 };
@@ -109,7 +116,17 @@ int runConverge(const Options& o) {
   else throw InputError(fmt::format("converge: --refine = {}: must be one of grid, time, both", o.refine));
   if (o.threads < 0 || o.threads > 64)
     throw InputError(fmt::format("converge: --threads = {}: must be in [0, 64] (0: runup.film_threads of the config)", o.threads));
-  RotorConfig config = o.config.empty() ? defaultRotorConfig() : readRotorConfig(o.config);
+  if (!o.from.empty() && !o.config.empty())
+    throw InputError(fmt::format("converge: --from {} with the config {}: give one (a recorded run keeps its own config)",
+                                 o.from, o.config));
+  std::optional<RunData> recorded;
+  std::string runFile;
+  if (!o.from.empty()) {
+    runFile = std::filesystem::is_directory(o.from) ? (std::filesystem::path(o.from) / "run.h5").string() : o.from;
+    recorded = readRunFile(runFile);
+  }
+  RotorConfig config = recorded ? configOfRecordedRun(runFile, *recorded)
+                       : o.config.empty() ? defaultRotorConfig() : readRotorConfig(o.config);
   if (!o.model.empty()) {
     CavitationModel m;
     if (!parseCavitationModel(o.model, m))
@@ -136,22 +153,40 @@ int runConverge(const Options& o) {
     throw InputError(fmt::format("converge: --out = {}: cannot create this folder", o.out));
   const std::string model = cavitationModelName(base.model);
 
-  // --- the run-up to T0, once ------------------------------------------------------------
+  // --- the state at T0: recorded, or the run-up to T0 once --------------------------------
   const auto wall0 = Clock::now();
-  if (!o.quiet)
-    std::fprintf(stderr, "rotorsim converge: %s, %s model: run-up to T0 = %.4f s at the config's numerics ...\n",
-                 config.source.c_str(), model.c_str(), t0);
-  first->start();
-  auto last = Clock::now();
-  for (double t = start; t < t0 - 1e-12;) {
-    t = std::min(t0, t + 0.01);
-    first->advanceTo(t);
-    if (!o.quiet && seconds(last, Clock::now()) >= 5.0) {
-      last = Clock::now();
-      std::fprintf(stderr, "rotorsim converge: run-up t = %.4f / %.4f s, %.0f s wall\n", t, t0, seconds(wall0, last));
+  auto last = wall0;
+  std::vector<double> y0;
+  if (recorded) {
+    const RunTimeseries& series = recorded->series;
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < series.samples; ++i)
+      if (std::fabs(series.time[i] - t0) < std::fabs(series.time[k] - t0)) k = i;
+    if (series.samples == 0 || std::fabs(series.time[k] - t0) > 1e-3 / fs)
+      throw InputError(fmt::format(
+          "converge: --window = {}: T0 must be one of {}'s sample instants (every {:g} s, {} to {} s); nearest: {} s",
+          o.window, runFile, 1 / fs, series.samples ? series.time.front() : 0.0,
+          series.samples ? series.time.back() : 0.0, series.samples ? series.time[k] : 0.0));
+    const RecordedState r = stateFromRecord(*first, series, k);
+    y0 = r.y;
+    if (!o.quiet)
+      std::fprintf(stderr, "rotorsim converge: %s, %s model: the state recorded at T0 = %.4f s (shaft rebuilt to %.1e)\n",
+                   runFile.c_str(), model.c_str(), r.time, r.shaftResidual);
+  } else {
+    if (!o.quiet)
+      std::fprintf(stderr, "rotorsim converge: %s, %s model: run-up to T0 = %.4f s at the config's numerics ...\n",
+                   config.source.c_str(), model.c_str(), t0);
+    first->start();
+    for (double t = start; t < t0 - 1e-12;) {
+      t = std::min(t0, t + 0.01);
+      first->advanceTo(t);
+      if (!o.quiet && seconds(last, Clock::now()) >= 5.0) {
+        last = Clock::now();
+        std::fprintf(stderr, "rotorsim converge: run-up t = %.4f / %.4f s, %.0f s wall\n", t, t0, seconds(wall0, last));
+      }
     }
+    y0 = first->state();
   }
-  const std::vector<double> y0 = first->state();
   const double runUpWall = seconds(wall0, Clock::now());
   if (!o.quiet) std::fprintf(stderr, "rotorsim converge: at T0 after %.1f s wall\n", runUpWall);
   first.reset();
@@ -219,16 +254,23 @@ int runConverge(const Options& o) {
         stepSource = "nominal ratio sqrt(10) (the mean steps did not decrease)";
         break;
       }
-  // Two levels: the order is assumed, the time scheme's (ROS2: 2) or the film grid's
-  // (conservatively 1: the two-phase solver's loads converge at order 1-2).
-  const double assumedOrder = refine == Refine::Time ? 2.0 : 1.0;
+  // Two levels: the order is assumed, 1 in time and grid. Not the integrators' formal orders:
+  // what was observed over three levels in time is 0.3-1.2 (the films' history and their
+  // coupling to the stages are first order, docs/convergence.md), and the two-phase
+  // solver's loads converge in the grid at order 1-2.
+  const double assumedOrder = 1.0;
 
   nlohmann::json j;
   j["window_s"] = {t0, t1};
   j["refine"] = o.refine;
   j["model"] = model;
   j["config"] = config.source;
-  j["start"] = "run-up to T0 at level 1's numerics, then every level from that state with its films stationary there";
+  if (recorded) {
+    j["from"] = runFile;
+    j["start"] = "the state recorded in the run at T0, every level from it with its films stationary there";
+  } else {
+    j["start"] = "run-up to T0 at level 1's numerics, then every level from that state with its films stationary there";
+  }
   j["step_ratio_from"] = stepSource;
   j["runup_to_t0_wall_time_s"] = runUpWall;
   for (int k = 0; k < o.levels; ++k) {
@@ -279,7 +321,7 @@ int runConverge(const Options& o) {
                 k + 1, runs[k].steps, runs[k].meanStep,
                 runs[k].steps > 0 ? double(runs[k].filmSolves) / double(runs[k].steps) : 0.0,
                 runs[k].filmSolves > 0 ? double(runs[k].newton) / double(runs[k].filmSolves) : 0.0, runs[k].wall);
-  std::printf("run-up to T0: %.1f s wall\n", runUpWall);
+  if (!recorded) std::printf("run-up to T0: %.1f s wall\n", runUpWall);
 
   Renderer renderer;
   const std::string title = fmt::format("{}: window {}-{} s, refine {}, {} levels", model, t0, t1, o.refine, o.levels);
@@ -296,10 +338,12 @@ void registerConvergeCommand(CLI::App& app, CommandAction& run) {
   auto o = std::make_shared<Options>();
   CLI::App* c = app.add_subcommand(
       "converge",
-      "Convergence of a run-up window: runs up to T0 once, then [T0, T1] on 2-5 refined numerical levels; per output "
+      "Convergence of a run-up window: runs up to T0 once (or takes the state at T0 from a recorded run, --from), then [T0, T1] on 2-5 refined numerical levels; per output "
       "the value per level, observed order, Richardson extrapolation and Roache's GCI (DIR/converge.json, "
       "DIR/converge.png, a table on stdout)");
   c->add_option("config", o->config, "Rotor config (TOML); default: the built-in paper rotor");
+  c->add_option("--from", o->from, "A recorded run (its folder or run.h5): the window starts from its state at T0, "
+                                   "a sample instant, with the run's own config instead of a run-up to T0");
   c->add_option("--model", o->model, "Cavitation model: two-phase, half-sommerfeld, elrod or short-bearing "
                                      "(default: the config's [runup] model)");
   c->add_option("--window", o->window, "Time window T0:T1 [s] of the run-up, e.g. 0.85:0.90")->required();

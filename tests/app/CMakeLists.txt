@@ -396,6 +396,10 @@ set(CONV ${CMAKE_CURRENT_BINARY_DIR}/converge_linear)
 add_test(NAME cli.converge.linear_supports_known_order COMMAND sh -c
   "${ROTORSIM} converge ${RUN_CONFIGS}/linear_supports_700Hz.toml --window 0.04:0.05 --levels 3 --refine time --quiet --out ${CONV} && test -s ${CONV}/converge.png && $<TARGET_FILE:check_converge_json> ${CONV}/converge.json ${RUN_CONFIGS}/linear_supports_700Hz.toml")
 set_tests_properties(cli.converge.linear_supports_known_order PROPERTIES TIMEOUT 900)
+add_test(NAME cli.converge.from_a_recorded_run
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/converge_from_checks.sh ${ROTORSIM}
+                 ${PROJECT_SOURCE_DIR}/assets/jeffcott_short_bearing.toml ${CMAKE_CURRENT_BINARY_DIR}/converge_from)
+set_tests_properties(cli.converge.from_a_recorded_run PROPERTIES TIMEOUT 300)
 
 # rotorsim live: bad options are one-line errors before the server starts (the session itself
 # is tested in a browser: tests/live/browser_test.py).
