@@ -66,6 +66,15 @@ struct ReynoldsSolver::Impl {
   FilmKinematics lastKinematics;
   double lastInvDt = 0.0;
   bool lastSolveCurrent = false;  // no history change since the last solve
+  // The short-bearing closed form's fields of the last step are not filled yet: they are a
+  // function of the geometry, lastKinematics and the oil and gap of that solve alone.
+  bool shortFieldsPending = false;
+  double pendingViscosity = 0.0, pendingClearance = 0.0;
+  void fillPendingFields() {
+    if (!shortFieldsPending) return;
+    shortBearingFields(spec, pendingViscosity, pendingClearance, grid, lastKinematics, result);
+    shortFieldsPending = false;
+  }
 
   // Per column (the gap does not vary along z: no tilt).
   std::vector<double> hCentre, hFace, hDot;
@@ -499,7 +508,13 @@ struct ReynoldsSolver::Impl {
     eccentricity = std::hypot(k.innerPosition.x - k.outerPosition.x,
                               k.innerPosition.y - k.outerPosition.y);
     if (spec.model == CavitationModel::ShortBearing) {
-      solveShortBearing(spec, grid, k, result);
+      // A step's fields wait until result() is asked for them (the integrator's stages
+      // read only the loads); a stationary solve is whole at once.
+      shortBearingLoads(spec, grid, k, result);
+      shortFieldsPending = true;
+      pendingViscosity = spec.viscosity;
+      pendingClearance = spec.clearance;
+      if (stationary) fillPendingFields();
       return result;
     }
     // For very short steps the storage term h (F - F_old)/dt dwarfs the flows and its round-
@@ -803,7 +818,11 @@ void ReynoldsSolver::restoreState(const double* in) {
   }
   m.lastSolveCurrent = false;
 }
-const FilmResult& ReynoldsSolver::result() const { return impl_->result; }
+const FilmResult& ReynoldsSolver::result() const {
+  impl_->fillPendingFields();
+  return impl_->result;
+}
+const FilmResult& ReynoldsSolver::loads() const { return impl_->result; }
 const FilmSpec& ReynoldsSolver::spec() const { return impl_->spec; }
 
 }  // namespace rotorsim

@@ -25,6 +25,7 @@ class ReynoldsSolver {
   // One step of length dt from the stored previous state(s), by the spec's time scheme
   // (backward Euler, or BDF2 over the last two accepted states). Does not change the stored
   // state: call acceptStep() once the caller accepts the step.
+  // With the short-bearing closed form the returned fields are filled by result() (loads()).
   const FilmResult& step(const FilmKinematics& k, double dt);
   void acceptStep();
 
@@ -52,7 +53,12 @@ class ReynoldsSolver {
   void saveState(double* out) const;
   void restoreState(const double* in);
 
+  // The last solve's result, fields included.
   const FilmResult& result() const;
+  // The same without filling what is still pending: its loads, flows and scalars are
+  // current, its fields are not for a short-bearing step (the closed form fills them only when
+  // result() is asked: the integrator's stages read the loads alone).
+  const FilmResult& loads() const;
   const FilmSpec& spec() const;
 
  private:

@@ -6,8 +6,13 @@
 
 namespace rotorsim {
 
-void solveShortBearing(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k,
-                       FilmResult& r) {
+void solveShortBearing(const FilmSpec& spec, const FilmGrid& grid, const FilmKinematics& k,
+                       FilmResult& result) {
+  shortBearingLoads(spec, grid, k, result);
+  shortBearingFields(spec, spec.viscosity, spec.clearance, grid, k, result);
+}
+
+void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k, FilmResult& r) {
   const double ex = k.innerPosition.x - k.outerPosition.x;
   const double ey = k.innerPosition.y - k.outerPosition.y;
   const double vx = k.innerVelocity.x - k.outerVelocity.x;
@@ -16,7 +21,7 @@ void solveShortBearing(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
   const double Um = 0.5 * R * (k.innerSpin + k.outerSpin);
   const double du = R * (k.outerSpin - k.innerSpin);
   const double pa = spec.ambientPressure;
-  const int N = g.columns, nz = spec.cellsAxial;
+  const int N = g.columns;
   double fx = 0, fy = 0, tIn = 0, tOut = 0, side = 0, storage = 0, pMax = pa;
   // Column integral of p - p_amb over z, for the pressure-gradient part of the shear.
   auto columnLoad = [&](int i, double& G, double& h) {
@@ -54,19 +59,7 @@ void solveShortBearing(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
       pMax = std::max(pMax, pa - 6.0 * eta * G / (h * h * h) * 0.25 * L * L);
     }
     storage += (-vx * g.cosCentre[i] - vy * g.sinCentre[i]) * L * g.dx;
-    // The column's fields through plain pointers: the byte stores of supplyCell may alias
-    // anything, and through the vectors every store would reload every array's address.
-    const double coefficient = 6.0 * eta * G / (h * h * h);
-    double* pressure = r.pressure.data() + static_cast<std::size_t>(i) * nz;
-    for (int j = 0; j < nz; ++j) {
-      const double z = -0.5 * L + (j + 0.5) * L / nz;
-      pressure[j] = pa + std::max(coefficient * (z * z - 0.25 * L * L), 0.0);
-    }
-    std::fill_n(r.gap.data() + static_cast<std::size_t>(i) * nz, nz, h);
   }
-  // Full film everywhere, nothing held (the closed form has no supply).
-  std::fill(r.fraction.begin(), r.fraction.end(), 1.0);
-  std::fill(r.supplyCell.begin(), r.supplyCell.end(), 0);
   r.forceOnInner = {fx, fy};
   r.forceOnOuter = {-fx, -fy};
   r.torqueOnInner = R * tIn;
@@ -80,6 +73,36 @@ void solveShortBearing(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
   r.newtonIterations = 0;
   r.converged = true;
   r.residualNorm = 0.0;
+}
+
+void shortBearingFields(const FilmSpec& spec, double viscosity, double clearance, const FilmGrid& g,
+                        const FilmKinematics& k, FilmResult& r) {
+  const double ex = k.innerPosition.x - k.outerPosition.x;
+  const double ey = k.innerPosition.y - k.outerPosition.y;
+  const double vx = k.innerVelocity.x - k.outerVelocity.x;
+  const double vy = k.innerVelocity.y - k.outerVelocity.y;
+  const double R = spec.radius, L = spec.length, eta = viscosity, c = clearance;
+  const double Um = 0.5 * R * (k.innerSpin + k.outerSpin);
+  const double pa = spec.ambientPressure;
+  const int N = g.columns, nz = spec.cellsAxial;
+  for (int i = 0; i < N; ++i) {
+    const double cs = g.cosCentre[i], sn = g.sinCentre[i];
+    const double h = c - ex * cs - ey * sn;
+    const double dhdx = (ex * sn - ey * cs) / R;
+    const double G = Um * dhdx + (-vx * cs - vy * sn);
+    // The column's fields through plain pointers: the byte stores of supplyCell may alias
+    // anything, and through the vectors every store would reload every array's address.
+    const double coefficient = 6.0 * eta * G / (h * h * h);
+    double* pressure = r.pressure.data() + static_cast<std::size_t>(i) * nz;
+    for (int j = 0; j < nz; ++j) {
+      const double z = -0.5 * L + (j + 0.5) * L / nz;
+      pressure[j] = pa + std::max(coefficient * (z * z - 0.25 * L * L), 0.0);
+    }
+    std::fill_n(r.gap.data() + static_cast<std::size_t>(i) * nz, nz, h);
+  }
+  // Full film everywhere, nothing held (the closed form has no supply).
+  std::fill(r.fraction.begin(), r.fraction.end(), 1.0);
+  std::fill(r.supplyCell.begin(), r.supplyCell.end(), 0);
 }
 
 }  // namespace rotorsim

@@ -12,8 +12,18 @@
 
 namespace rotorsim {
 
+// Loads and fields: shortBearingLoads, then shortBearingFields.
 void solveShortBearing(const FilmSpec& spec, const FilmGrid& grid, const FilmKinematics& k,
                        FilmResult& result);
+// The force, torques, flows and the scalars (min gap, max pressure) alone: a sum over the
+// grid's columns. The integrator's stages need only these, and the fields' N_phi x N_z cells
+// cost several times the sums.
+void shortBearingLoads(const FilmSpec& spec, const FilmGrid& grid, const FilmKinematics& k,
+                       FilmResult& result);
+// The fields of that solution per cell (pressure, gap; fraction 1 and no supply cells), for
+// the spec's geometry at this viscosity [Pa s] and clearance [m] (those of the loads' solve).
+void shortBearingFields(const FilmSpec& spec, double viscosity, double clearance, const FilmGrid& grid,
+                        const FilmKinematics& k, FilmResult& result);
 
 // The derivatives of that closed form's force and torques (the same column sums,
 // differentiated exactly; the pressure's clipping at G = 0 is continuous, its slope there

@@ -156,8 +156,8 @@ void FloatingRingBearing::acceptStep() {
 }
 
 const FloatingRingLoads& FloatingRingBearing::collect() {
-  const FilmResult& a = inner_.result();
-  const FilmResult& b = outer_.result();
+  const FilmResult& a = inner_.loads();
+  const FilmResult& b = outer_.loads();
   loads_.forceOnJournal = a.forceOnInner;
   loads_.filmForceOnRing = {a.forceOnOuter.x + b.forceOnInner.x, a.forceOnOuter.y + b.forceOnInner.y};
   loads_.ringWeight = ringWeight();

@@ -79,6 +79,9 @@ class FloatingRingBearing {
 
   const FilmResult& innerFilm() const { return inner_.result(); }
   const FilmResult& outerFilm() const { return outer_.result(); }
+  // The same without the fields (ReynoldsSolver::loads): what an evaluation reads.
+  const FilmResult& innerLoads() const { return inner_.loads(); }
+  const FilmResult& outerLoads() const { return outer_.loads(); }
   double ringMass() const { return ringMass_; }
   double ringPolarInertia() const { return ringInertia_; }
   Vec2 ringWeight() const { return {ringMass_ * gravity_.x, ringMass_ * gravity_.y}; }  // m_R g [N]

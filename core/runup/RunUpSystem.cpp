@@ -216,8 +216,8 @@ bool RunUpSystem::evaluateBearing(int b, double t, std::span<const double> y, do
     case FilmSolve::InnerOnly: loads = &br.films->stepInnerFilm(journal, ring, dt); break;
     case FilmSolve::Sensitivities: break;
   }
-  const FilmResult& fi = br.films->innerFilm();
-  const FilmResult& fo = br.films->outerFilm();
+  const FilmResult& fi = br.films->innerLoads();
+  const FilmResult& fo = br.films->outerLoads();
   // Per bearing (the bearings run on different threads); the outer film was not solved for
   // the inner film's Jacobian columns.
   br.newtonIterations += fi.newtonIterations + (how == FilmSolve::InnerOnly ? 0 : fo.newtonIterations);
@@ -574,8 +574,8 @@ void RunUpSystem::advanceTemperatures(double t, std::span<const double> y, doubl
     src.outerFriction = -(fo.torqueInner * ringSpin);
     src.innerViscosity = b.conditions.inner.dynamicViscosity;
     src.outerViscosity = b.conditions.outer.dynamicViscosity;
-    src.innerFlow = std::max(b.films->innerFilm().sideFlow, 0.0);
-    src.outerFlow = std::max(b.films->outerFilm().sideFlow, 0.0);
+    src.innerFlow = std::max(b.films->innerLoads().sideFlow, 0.0);
+    src.outerFlow = std::max(b.films->outerLoads().sideFlow, 0.0);
     src.innerClearance = b.conditions.inner.clearance;
     src.outerClearance = b.conditions.outer.clearance;
     try {
