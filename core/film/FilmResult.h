@@ -26,6 +26,10 @@ struct FilmResult {
   double minGap = 0.0;         // h_min [m]
   double maxPressure = 0.0;    // p_max [Pa, absolute]
   double minFraction = 1.0;    // F_min [-] over the cells that are not held by a supply
+  // The same over fixed patches of the film instead of one cell (core/film/FilmPatches.h):
+  // what converges as the grid is refined.
+  double minPatchFraction = 1.0;   // [-]
+  double maxPatchPressure = 0.0;   // [Pa, absolute]
   int newtonIterations = 0;
   bool converged = false;
   double residualNorm = 0.0;   // max scaled cell residual at the end

@@ -38,6 +38,7 @@
 #include "core/film/BandMatrix.h"
 #include "core/film/BandedLU.h"
 #include "core/film/FilmGrid.h"
+#include "core/film/FilmPatches.h"
 #include "core/film/ShortBearingSolution.h"
 #include "core/film/SupplyMask.h"
 #include "core/film/TwoPhaseModel.h"
@@ -497,6 +498,9 @@ struct ReynoldsSolver::Impl {
         result.gap[k] = hCentre[i];
         result.supplyCell[k] = supply.kind[c] != SupplyKind::None;
       }
+    const PatchExtremes patches = patchExtremes(result);
+    result.minPatchFraction = patches.minFraction;
+    result.maxPatchPressure = patches.maxPressure;
   }
 
   const FilmResult& solve(const FilmKinematics& k, double invDt, bool stationary) {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "core/film/FilmPatches.h"
+
 namespace rotorsim {
 
 void solveShortBearing(const FilmSpec& spec, const FilmGrid& grid, const FilmKinematics& k,
@@ -21,8 +23,26 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
   const double Um = 0.5 * R * (k.innerSpin + k.outerSpin);
   const double du = R * (k.outerSpin - k.innerSpin);
   const double pa = spec.ambientPressure;
-  const int N = g.columns;
+  const int N = g.columns, nz = spec.cellsAxial;
   double fx = 0, fy = 0, tIn = 0, tOut = 0, side = 0, storage = 0, pMax = pa;
+  // Patch means of p (core/film/FilmPatches.h) without the field: within a column the
+  // pressure is coefficient * (z^2 - L^2/4) at every cell or 0 at every cell, so a patch's
+  // mean is the coefficient times the mean of (z_j^2 - L^2/4) over its axial cells; the
+  // largest is that of the central patches.
+  double central = 0.0;
+  for (int q = 0; q < kPatchesAxial; ++q) {
+    double sum = 0.0;
+    int count = 0;
+    for (int j = 0; j < nz; ++j)
+      if (j * kPatchesAxial / nz == q) {
+        const double z = -0.5 * L + (j + 0.5) * L / nz;
+        sum += z * z - 0.25 * L * L;
+        ++count;
+      }
+    if (count > 0) central = std::min(central, sum / count);
+  }
+  double patchSum[kPatchesCircumferential] = {};
+  int patchCount[kPatchesCircumferential] = {};
   // Column integral of p - p_amb over z, for the pressure-gradient part of the shear.
   auto columnLoad = [&](int i, double& G, double& h) {
     const double cs = g.cosCentre[i], sn = g.sinCentre[i];
@@ -59,7 +79,15 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
       pMax = std::max(pMax, pa - 6.0 * eta * G / (h * h * h) * 0.25 * L * L);
     }
     storage += (-vx * g.cosCentre[i] - vy * g.sinCentre[i]) * L * g.dx;
+    const int patch = i * kPatchesCircumferential / N;
+    patchSum[patch] += G < 0.0 ? 6.0 * eta * G / (h * h * h) * central : 0.0;
+    ++patchCount[patch];
   }
+  double patchMax = 0.0;
+  for (int p = 0; p < kPatchesCircumferential; ++p)
+    if (patchCount[p] > 0) patchMax = std::max(patchMax, patchSum[p] / patchCount[p]);
+  r.maxPatchPressure = pa + patchMax;
+  r.minPatchFraction = 1.0;
   r.forceOnInner = {fx, fy};
   r.forceOnOuter = {-fx, -fy};
   r.torqueOnInner = R * tIn;

@@ -19,7 +19,7 @@
 namespace rotorsim {
 namespace {
 
-constexpr int kFormatVersion = 3;
+constexpr int kFormatVersion = 4;
 
 // HDF5 prints its error stack to stderr by default; failures here become exceptions with
 // a message instead. The setting is per thread in a thread-safe libhdf5.

@@ -92,8 +92,10 @@ std::vector<WindowOutput> windowOutputs(const RunLayout& layout, const std::vect
     out.push_back({layout.ringNames[r] + ".ring_speed_ratio", "-", rotor != 0.0 ? ring / double(n) / rotor : 0.0});
   }
   for (std::size_t f = 0; f < layout.filmNames.size(); ++f) {
-    double fMin = 1e300, hMin = 1e300, pMax = -1e300, sq = 0.0;
+    double fMin = 1e300, hMin = 1e300, pMax = -1e300, sq = 0.0, fPatch = 1e300, pPatch = -1e300;
     for (const RunSample& s : w) {
+      fPatch = std::min(fPatch, s.minPatchFraction[f]);
+      pPatch = std::max(pPatch, s.maxPatchPressure[f]);
       fMin = std::min(fMin, s.minFraction[f]);
       hMin = std::min(hMin, s.minGap[f]);
       pMax = std::max(pMax, s.maxPressure[f]);
@@ -101,8 +103,10 @@ std::vector<WindowOutput> windowOutputs(const RunLayout& layout, const std::vect
     }
     const std::string& name = layout.filmNames[f];
     out.push_back({name + ".F_min", "-", fMin});
+    out.push_back({name + ".F_min_patch", "-", fPatch});
     out.push_back({name + ".h_min", "um", hMin * 1e6});
     out.push_back({name + ".p_max", "MPa", pMax * 1e-6});
+    out.push_back({name + ".p_max_patch", "MPa", pPatch * 1e-6});
     out.push_back({name + ".force_rms", "N", std::sqrt(sq / double(n))});
   }
   return out;

@@ -12,8 +12,11 @@
 //                             circular whirl
 //   <B>.ring_speed_ratio      mean ring speed / mean rotor speed [-]
 //   <film>.F_min              smallest lubricant fraction in the window [-]
+//   <film>.F_min_patch        the same of the fraction's mean over fixed patches of the film
+//                             (core/film/FilmPatches.h): what converges with the grid [-]
 //   <film>.h_min              smallest gap [um]
 //   <film>.p_max              largest pressure [MPa]
+//   <film>.p_max_patch        the same of the pressure's patch means [MPa]
 //   <film>.force_rms          RMS of the film force's magnitude [N]
 //
 // S is the sensor named S2 when there is one, else the first sensor plane.

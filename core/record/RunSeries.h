@@ -19,6 +19,7 @@ struct RunSample {
   std::vector<double> dofVelocity;
   std::vector<double> filmForceX, filmForceY, torqueInner, torqueOuter;  // n_films
   std::vector<double> minGap, maxPressure, minFraction;                   // n_films
+  std::vector<double> minPatchFraction, maxPatchPressure;  // n_films, over fixed patches (core/film/FilmPatches.h)
   std::vector<std::uint8_t> contact;                                      // n_films
   std::vector<double> clearance;  // n_films, operating radial clearance [m]
   std::vector<double> viscosity;  // n_films, operating dynamic viscosity [Pa s]
@@ -35,6 +36,7 @@ struct RunTimeseries {
   std::vector<double> dofVelocity;  // empty when the file has none (format < 3)
   std::vector<double> filmForceX, filmForceY, torqueInner, torqueOuter;
   std::vector<double> minGap, maxPressure, minFraction;
+  std::vector<double> minPatchFraction, maxPatchPressure;  // empty when the file has none (format < 4)
   std::vector<std::uint8_t> contact;
   std::vector<double> clearance;  // empty when the file has no clearance_m
   // Empty when the file has none (format < 3).

@@ -12,6 +12,9 @@ struct FilmChannels {
   Vec2 force;                 // film force on the inner body [N]
   double torqueInner = 0.0, torqueOuter = 0.0;  // [N m]
   double minGap = 0.0, maxPressure = 0.0, minFraction = 1.0;
+  // Over fixed patches (core/film/FilmPatches.h). Not in a checkpoint: after a restore they
+  // are those of the next accepted step.
+  double minPatchFraction = 1.0, maxPatchPressure = 0.0;
   double clearance = 0.0;     // operating clearance [m]
   double viscosity = 0.0;     // operating dynamic viscosity [Pa s]
   // The film's mean temperature after the state's temperature update (table or network),

@@ -47,6 +47,8 @@ constexpr std::tuple kFilmSources{
     FilmSource<double>{&RunSample::minGap, [](const FilmChannels& c) { return c.minGap; }},
     FilmSource<double>{&RunSample::maxPressure, [](const FilmChannels& c) { return c.maxPressure; }},
     FilmSource<double>{&RunSample::minFraction, [](const FilmChannels& c) { return c.minFraction; }},
+    FilmSource<double>{&RunSample::minPatchFraction, [](const FilmChannels& c) { return c.minPatchFraction; }},
+    FilmSource<double>{&RunSample::maxPatchPressure, [](const FilmChannels& c) { return c.maxPatchPressure; }},
     FilmSource<std::uint8_t>{&RunSample::contact,
                              [](const FilmChannels& c) { return static_cast<std::uint8_t>(c.contact ? 1 : 0); }},
     FilmSource<double>{&RunSample::clearance, [](const FilmChannels& c) { return c.clearance; }},

@@ -249,6 +249,8 @@ bool RunUpSystem::evaluateBearing(int b, double t, std::span<const double> y, do
     ch.minGap = c[k]->inContact ? clearance[k] - eccentricity[k] : r[k]->minGap;
     ch.maxPressure = r[k]->maxPressure;
     ch.minFraction = r[k]->minFraction;
+    ch.minPatchFraction = r[k]->minPatchFraction;
+    ch.maxPatchPressure = r[k]->maxPatchPressure;
     ch.clearance = clearance[k];
     const FilmConditions& op = k == 0 ? br.conditions.inner : br.conditions.outer;
     ch.viscosity = op.dynamicViscosity;

@@ -347,7 +347,7 @@ set_tests_properties(cli.run.lumped_case_threads_and_resume_bit_identical PROPER
 # -ffp-contract=off) with Debian 12's compiler and libraries. After a change meant to change
 # the numbers, regenerate it and state why in the commit:
 #   build/bin/rotorsim run --duration 0.01 --threads 1 --quiet --out /tmp/h && sha256sum /tmp/h/timeseries.csv
-set(ROTORSIM_RUNUP_10MS_SHA256 "f86592bbb6640de7e620b8de319010fab06bde63a375c91bb93c86f01662cde2")
+set(ROTORSIM_RUNUP_10MS_SHA256 "03bcf4ba28077b25f56cc728f98b723c8788a2a5b3b10e17fb890dcd300d7c72")
 add_test(NAME cli.run.determinism_threads_1_2_stored_hash
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/determinism_hash.sh ${ROTORSIM} ${CMAKE_CURRENT_BINARY_DIR}/determinism
                  ${ROTORSIM_RUNUP_10MS_SHA256})

@@ -76,6 +76,8 @@ TEST(TimeseriesCsv, MainChannelsMatchTheSample) {
     s.minGap = {1.2e-6};
     s.maxPressure = {2.5e6};
     s.minFraction = {0.85};
+    s.minPatchFraction = {0.9};
+    s.maxPatchPressure = {1.5e6};
     s.contact = {1};
     s.clearance = {8.5e-6};
     s.viscosity = {0.0107};
@@ -87,11 +89,12 @@ TEST(TimeseriesCsv, MainChannelsMatchTheSample) {
   const std::vector<std::string> header = {"time_s", "rotor_speed_Hz", "S2.y", "B1.ring.speed_Hz",
                                            "B1.inner.force_x_N", "B1.inner.force_y_N",
                                            "B1.inner.h_min_m", "B1.inner.p_max_Pa",
-                                           "B1.inner.F_min", "B1.inner.contact", "B1.inner.clearance_m",
+                                           "B1.inner.F_min", "B1.inner.F_min_patch",
+                                           "B1.inner.p_max_patch_Pa", "B1.inner.contact", "B1.inner.clearance_m",
                                            "B1.inner.viscosity_Pa_s", "B1.inner.temperature_K"};
   EXPECT_EQ(t.header, header);
   ASSERT_EQ(t.rows.size(), 1u);
-  const std::vector<double> row = {0.25, 466.35, -2.5e-6, 140.1, 1.5, -0.5, 1.2e-6, 2.5e6, 0.85, 1.0,
+  const std::vector<double> row = {0.25, 466.35, -2.5e-6, 140.1, 1.5, -0.5, 1.2e-6, 2.5e6, 0.85, 0.9, 1.5e6, 1.0,
                                    8.5e-6, 0.0107, 353.15};
   EXPECT_EQ(t.rows[0], row);
   EXPECT_THROW(TimeseriesCsvWriter("/tmp/x.csv", l, {"S9.x"}), InputError);

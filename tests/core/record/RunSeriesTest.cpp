@@ -35,13 +35,15 @@ TEST(RunSeries, InMemorySeriesRowsRoundTrip) {
   EXPECT_EQ(back.clearance, s.clearance);
 }
 
-// The table is the /timeseries layout of run-file format 3 (docs/file-formats.md, the format
+// The table is the /timeseries layout of run-file format 4 (docs/file-formats.md, the format
 // h5py users read): the same datasets, in order, and only clearance_m (format 2), dof_velocity,
-// the films' viscosity and temperature and the solids' temperatures (format 3) newer than format 1.
+// the films' viscosity and temperature and the solids' temperatures (format 3), the patch
+// extremes F_min_patch and p_max_patch_Pa (format 4) newer than format 1.
 TEST(RunChannels, TableIsTheDocumentedFormat) {
   const std::vector<std::string> names = {"time_s",          "rotor_speed_Hz", "dof",           "dof_velocity",
                                           "ring_speed_Hz",   "film_force_x_N", "film_force_y_N", "torque_inner_Nm",
                                           "torque_outer_Nm", "h_min_m",        "p_max_Pa",       "F_min",
+                                          "F_min_patch",     "p_max_patch_Pa",
                                           "contact",         "clearance_m",    "viscosity_Pa_s", "temperature_K",
                                           "ring_temperature_K", "shaft_temperature_K", "housing_temperature_K"};
   std::vector<std::string> got, newer;
@@ -50,7 +52,7 @@ TEST(RunChannels, TableIsTheDocumentedFormat) {
     if (c.sinceFormat > 1) newer.push_back(c.name);
   });
   EXPECT_EQ(got, names);
-  EXPECT_EQ(newer, (std::vector<std::string>{"dof_velocity", "clearance_m", "viscosity_Pa_s", "temperature_K",
+  EXPECT_EQ(newer, (std::vector<std::string>{"dof_velocity", "F_min_patch", "p_max_patch_Pa", "clearance_m", "viscosity_Pa_s", "temperature_K",
                                               "ring_temperature_K", "shaft_temperature_K", "housing_temperature_K"}));
 }
 
