@@ -29,20 +29,18 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
   // pressure is coefficient * (z^2 - L^2/4) at every cell or 0 at every cell, so a patch's
   // mean is the coefficient times the mean of (z_j^2 - L^2/4) over its axial cells; the
   // largest is that of the central patches.
-  double central = 0.0;
-  for (int q = 0; q < kPatchesAxial; ++q) {
-    double sum = 0.0;
-    int count = 0;
-    for (int j = 0; j < nz; ++j)
-      if (j * kPatchesAxial / nz == q) {
-        const double z = -0.5 * L + (j + 0.5) * L / nz;
-        sum += z * z - 0.25 * L * L;
-        ++count;
-      }
-    if (count > 0) central = std::min(central, sum / count);
+  double axialSum[kPatchesAxial] = {};
+  int axialCount[kPatchesAxial] = {};
+  for (int j = 0; j < nz; ++j) {
+    const double z = -0.5 * L + (j + 0.5) * L / nz;
+    axialSum[j * kPatchesAxial / nz] += z * z - 0.25 * L * L;
+    ++axialCount[j * kPatchesAxial / nz];
   }
+  double central = 0.0;
+  for (int q = 0; q < kPatchesAxial; ++q)
+    if (axialCount[q] > 0) central = std::min(central, axialSum[q] / axialCount[q]);
   double patchSum[kPatchesCircumferential] = {};
-  int patchCount[kPatchesCircumferential] = {};
+  int patchCount[kPatchesCircumferential] = {}, patch = 0;
   // Column integral of p - p_amb over z, for the pressure-gradient part of the shear.
   auto columnLoad = [&](int i, double& G, double& h) {
     const double cs = g.cosCentre[i], sn = g.sinCentre[i];
@@ -79,14 +77,17 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
       pMax = std::max(pMax, pa - 6.0 * eta * G / (h * h * h) * 0.25 * L * L);
     }
     storage += (-vx * g.cosCentre[i] - vy * g.sinCentre[i]) * L * g.dx;
-    const int patch = i * kPatchesCircumferential / N;
-    patchSum[patch] += G < 0.0 ? 6.0 * eta * G / (h * h * h) * central : 0.0;
+    // The column's load is -eta G L^3 / h^3 where G < 0 (else 0): its coefficient
+    // 6 eta G / h^3 times the central patch's factor is load * (-6 central / L^3), applied to
+    // the patch's sum below. The patch index by a multiplication, not a division per column.
+    while ((patch + 1) * N <= i * kPatchesCircumferential) ++patch;
+    patchSum[patch] += load;
     ++patchCount[patch];
   }
   double patchMax = 0.0;
   for (int p = 0; p < kPatchesCircumferential; ++p)
     if (patchCount[p] > 0) patchMax = std::max(patchMax, patchSum[p] / patchCount[p]);
-  r.maxPatchPressure = pa + patchMax;
+  r.maxPatchPressure = pa + patchMax * (-6.0 * central / (L * L * L));
   r.minPatchFraction = 1.0;
   r.forceOnInner = {fx, fy};
   r.forceOnOuter = {-fx, -fy};
