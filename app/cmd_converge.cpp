@@ -7,6 +7,7 @@
 //
 // Levels (k = 0 is the config's numerics):
 //   grid   both films' grids x2 in each direction per level; representative step h_k = 2^-k
+//   grid-circumferential, grid-axial: x2 in that direction only (which one carries the error)
 //   time   relative and displacement tolerances /10 per level, and a fresh finite-difference
 //          Jacobian every step on levels k >= 1 (a Jacobian reused across steps of other
 //          lengths is a poor W-matrix: it makes the error control, not the step, the limit);
@@ -52,18 +53,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-enum class Refine { Grid, Time, Both };
+// GridCircumferential and GridAxial refine the grids in one direction only (which of the
+// two carries the grid's error).
+enum class Refine { Grid, GridCircumferential, GridAxial, Time, Both };
 
 RunUpSettings levelSettings(const RunUpSettings& base, int level, Refine refine) {
   RunUpSettings s = base;
-  if (refine != Refine::Time) {
-    const int f = 1 << level;
+  const int f = 1 << level;
+  if (refine == Refine::Grid || refine == Refine::Both || refine == Refine::GridCircumferential) {
     s.innerCellsCircumferential *= f;
-    s.innerCellsAxial *= f;
     s.outerCellsCircumferential *= f;
+  }
+  if (refine == Refine::Grid || refine == Refine::Both || refine == Refine::GridAxial) {
+    s.innerCellsAxial *= f;
     s.outerCellsAxial *= f;
   }
-  if (refine != Refine::Grid) {
+  if (refine == Refine::Time || refine == Refine::Both) {
     const double f = std::pow(10.0, -level);
     s.relativeTolerance *= f;
     s.displacementTolerance *= f;
@@ -111,9 +116,13 @@ int runConverge(const Options& o) {
     throw InputError(fmt::format("converge: --levels = {}: must be in [2, 5]", o.levels));
   Refine refine;
   if (o.refine == "grid") refine = Refine::Grid;
+  else if (o.refine == "grid-circumferential") refine = Refine::GridCircumferential;
+  else if (o.refine == "grid-axial") refine = Refine::GridAxial;
   else if (o.refine == "time") refine = Refine::Time;
   else if (o.refine == "both") refine = Refine::Both;
-  else throw InputError(fmt::format("converge: --refine = {}: must be one of grid, time, both", o.refine));
+  else
+    throw InputError(fmt::format(
+        "converge: --refine = {}: must be one of grid, grid-circumferential, grid-axial, time, both", o.refine));
   if (o.threads < 0 || o.threads > 64)
     throw InputError(fmt::format("converge: --threads = {}: must be in [0, 64] (0: runup.film_threads of the config)", o.threads));
   if (!o.from.empty() && !o.config.empty())
@@ -349,8 +358,9 @@ void registerConvergeCommand(CLI::App& app, CommandAction& run) {
   c->add_option("--window", o->window, "Time window T0:T1 [s] of the run-up, e.g. 0.85:0.90")->required();
   c->add_option("--levels", o->levels, "Numerical levels, the config's numerics first [-], 2-5")->capture_default_str();
   c->add_option("--refine", o->refine,
-                "What each level refines: grid (films' grids x2 per direction), time (tolerances /10, Jacobian "
-                "every step above level 1) or both")
+                "What each level refines: grid (films' grids x2 per direction), grid-circumferential or "
+                "grid-axial (x2 in that direction only), time (tolerances /10, Jacobian every step above level 1) "
+                "or both")
       ->capture_default_str();
   c->add_option("--out", o->out, "Output folder")->capture_default_str();
   c->add_option("--threads", o->threads, "Threads for the films of the bearings [-] (default: runup.film_threads, automatic: 1 with short-bearing films, else 2)");

@@ -386,7 +386,7 @@ rotorsim_cli_test(converge.levels_one 2 "--levels = 1: must be in \\[2, 5\\]"
   converge --window 0.1:0.2 --levels 1 --out ${CMAKE_CURRENT_BINARY_DIR}/converge_bad)
 rotorsim_cli_test(converge.levels_six 2 "--levels = 6: must be in \\[2, 5\\]"
   converge --window 0.1:0.2 --levels 6 --out ${CMAKE_CURRENT_BINARY_DIR}/converge_bad)
-rotorsim_cli_test(converge.unknown_refine 2 "--refine = space: must be one of grid, time, both"
+rotorsim_cli_test(converge.unknown_refine 2 "--refine = space: must be one of grid, grid-circumferential, grid-axial, time, both"
   converge --window 0.1:0.2 --refine space --out ${CMAKE_CURRENT_BINARY_DIR}/converge_bad)
 rotorsim_cli_test(converge.no_window 2 "--window is required" converge)
 add_executable(check_converge_json check_converge_json.cpp)
