@@ -89,6 +89,8 @@ RunUpAnalysis analyzeRunUp(const RunData& run, const std::vector<AnalysisSensor>
     a.name = run.layout.filmNames[f];
     a.minFraction = channelMinimum(columnOf(ts.minFraction, ts.samples, nf, f), ts.time, ts.rotorSpeed);
     a.minGap = channelMinimum(columnOf(ts.minGap, ts.samples, nf, f), ts.time, ts.rotorSpeed);
+    if (ts.minPatchFraction.size() == ts.samples * nf && ts.samples > 0)
+      a.minPatchFraction = channelMinimum(columnOf(ts.minPatchFraction, ts.samples, nf, f), ts.time, ts.rotorSpeed);
     if (f < run.snapshotTimes.size() && !run.snapshotTimes[f].empty() && a.minFraction.found) {
       const auto& t = run.snapshotTimes[f];
       std::size_t best = 0;
@@ -199,6 +201,10 @@ nlohmann::json analysisJson(const RunUpAnalysis& a) {
       o["at_time_s"] = f.minFraction.time;
     } else {
       o["lubricant_fraction_min"] = nullptr;
+    }
+    if (f.minPatchFraction.found) {
+      o["lubricant_fraction_min_patch"] = f.minPatchFraction.value;
+      o["patch_at_speed_Hz"] = f.minPatchFraction.rotorSpeed;
     }
     o["h_min_m"] = f.minGap.found ? json(f.minGap.value) : json(nullptr);
     o["contact_samples"] = f.contactSamples;

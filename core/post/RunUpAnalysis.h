@@ -66,6 +66,9 @@ struct BearingAnalysis {
 struct FilmAnalysis {
   std::string name;
   ChannelExtremum minFraction;   // F_min over the run-up with time and speed
+  // The same of the fraction's mean over fixed patches (core/film/FilmPatches.h); not found
+  // in runs recorded before the channel existed (format < 4).
+  ChannelExtremum minPatchFraction;
   ChannelExtremum minGap;        // h_min over the run-up [m]
   long nearestSnapshot = -1;     // field snapshot closest in time to minFraction (-1: none)
   std::size_t contactSamples = 0, contactEvents = 0;  // samples in contact, onsets

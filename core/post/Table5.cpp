@@ -150,6 +150,9 @@ Table5Column table5Column(const RunUpAnalysis& a, const std::string& name, const
     double& at = inner ? c.fMinInnerSpeed : c.fMinOuterSpeed;
     if (!inner && !outer) continue;
     if (!std::isfinite(v) || f.minFraction.value < v) v = f.minFraction.value, at = f.minFraction.rotorSpeed;
+    double& patch = inner ? c.fMinPatchInner : c.fMinPatchOuter;
+    if (f.minPatchFraction.found && (!std::isfinite(patch) || f.minPatchFraction.value < patch))
+      patch = f.minPatchFraction.value;
   }
   return c;
 }
@@ -204,6 +207,14 @@ std::string table5Markdown(const Table5& t) {
     if (!std::isfinite(c.fMinInnerSpeed)) return std::string("–");
     return fmt::format("{} / {}", value(c.fMinInnerSpeed, "{:.0f}"), value(c.fMinOuterSpeed, "{:.0f}"));
   });
+  // The patch means' F_min (what converges with the grid) only where a column has it.
+  bool anyPatch = false;
+  for (const Table5Column& c : t.columns) anyPatch = anyPatch || std::isfinite(c.fMinPatchInner);
+  if (anyPatch)
+    row("F_min over 22.5° x L/4 patches [-]", [](const Table5Column& c) {
+      if (!std::isfinite(c.fMinPatchInner) && !std::isfinite(c.fMinPatchOuter)) return std::string("–");
+      return fmt::format("{} / {}", value(c.fMinPatchInner, "{:.3f}"), value(c.fMinPatchOuter, "{:.3f}"));
+    });
   row(fmt::format("All branches found at {} [Hz]", t.diskSensor), [](const Table5Column& c) {
     if (c.diskBranches.empty()) return std::string(c.source.rfind("seed paper", 0) == 0 ? "" : "none");
     return branchList(c.diskBranches);
@@ -251,6 +262,8 @@ nlohmann::json table5Json(const Table5& t) {
                     {"lubricant_fraction_min_outer", numberJson(c.fMinOuter)},
                     {"lubricant_fraction_min_inner_at_speed_Hz", numberJson(c.fMinInnerSpeed)},
                     {"lubricant_fraction_min_outer_at_speed_Hz", numberJson(c.fMinOuterSpeed)},
+                    {"lubricant_fraction_min_patch_inner", numberJson(c.fMinPatchInner)},
+                    {"lubricant_fraction_min_patch_outer", numberJson(c.fMinPatchOuter)},
                     {"disk_branches_Hz", disk},
                     {"bearing_plane_branches_Hz", plane},
                     {"disk_branches", diskDetail},

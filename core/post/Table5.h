@@ -49,6 +49,8 @@ struct Table5Column {
   bool resonanceAtEdge = false;                // the 1X maximum sits at the record's edge
   double fMinInner = NAN, fMinOuter = NAN;     // [-]
   double fMinInnerSpeed = NAN, fMinOuterSpeed = NAN;  // [Hz]
+  // F_min of the patch means (core/film/FilmPatches.h), where the run recorded them.
+  double fMinPatchInner = NAN, fMinPatchOuter = NAN;  // [-]
   std::vector<SpeedRange> diskBranches, bearingBranches;  // every detected range (ours only)
   std::string note;     // e.g. what was not measured
 };

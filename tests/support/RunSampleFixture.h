@@ -35,6 +35,8 @@ inline void fillSample(RunSample& s, int k, double offset = 0.0) {
     s.minGap[f] = 1e-6 / (1 + k + f);
     s.maxPressure[f] = 1e5 * (1 + k) + f;
     s.minFraction[f] = 1.0 - 1e-3 * k - 0.1 * f;
+    s.minPatchFraction[f] = 1.0 - 5e-4 * k - 0.05 * f;
+    s.maxPatchPressure[f] = 5e4 * (1 + k) + f;
     s.contact[f] = static_cast<std::uint8_t>((k + f) % 2);
     s.clearance[f] = 8.5e-6 * (1.0 - 1e-4 * k) + 1e-6 * f;
   }

@@ -138,6 +138,8 @@ inline RunLayout writeSyntheticRun(const std::string& path, const SyntheticRunSp
       s.minGap[film] = c[film] * (1 - eps[film]);
       s.maxPressure[film] = 1e6 * (1 + 10 * eps[film]);
       s.minFraction[film] = fMin[film];
+      s.minPatchFraction[film] = 1 - 0.5 * (1 - fMin[film]);  // a patch mean dips half as deep
+      s.maxPatchPressure[film] = 0.5 * s.maxPressure[film];
       s.contact[film] = 0;
       s.clearance[film] = c[film];
     }

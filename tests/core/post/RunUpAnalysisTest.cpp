@@ -46,6 +46,8 @@ TEST(RunUpAnalysis, SyntheticRunFileGivesKnownSummary) {
       s.ringSpeed = {0.3 * f};
       s.minFraction = {1.0 - 0.15 * std::exp(-std::pow((f - 2415.0) / 30.0, 2)),
                        1.0 - 0.08 * std::exp(-std::pow((f - 2415.0) / 30.0, 2))};
+      // Patch means: a shallower dip, deepest at 2000 Hz.
+      s.minPatchFraction = {1.0 - 0.05 * std::exp(-std::pow((f - 2000.0) / 30.0, 2)), 1.0};
       s.minGap = {1e-6, 2e-6};
       s.contact = {static_cast<std::uint8_t>((k >= 1000 && k < 1100) || (k >= 3000 && k < 3050)), 0};
       w.appendSample(s);
@@ -80,6 +82,8 @@ TEST(RunUpAnalysis, SyntheticRunFileGivesKnownSummary) {
   EXPECT_NEAR(fi["lubricant_fraction_min"].get<double>(), 0.85, 1e-5);
   EXPECT_NEAR(fi["at_speed_Hz"].get<double>(), 2415.0, 0.06);
   EXPECT_NEAR(j["films"]["B1.outer"]["lubricant_fraction_min"].get<double>(), 0.92, 1e-5);
+  EXPECT_NEAR(fi["lubricant_fraction_min_patch"].get<double>(), 0.95, 1e-5);
+  EXPECT_NEAR(fi["patch_at_speed_Hz"].get<double>(), 2000.0, 0.06);
   EXPECT_EQ(fi["contact_events"].get<int>(), 2);
   EXPECT_EQ(fi["contact_samples"].get<int>(), 150);
   // 2415 Hz is reached at t = (2415 - 333)/533.4 = 3.903 s; snapshots every 0.5 s -> #8 (4.0 s).

@@ -99,6 +99,9 @@ TEST_F(Table5Test, MarkdownAndJsonCarryTheRows) {
   EXPECT_NE(md.find("| 1st oil whip [Hz] | 333–1033 | 658–1038 | 670–1070 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| Synchr. resonance [Hz] | 1133 | 1126 | 1115 |"), std::string::npos) << md;
   EXPECT_NE(md.find("0.850 / 0.920"), std::string::npos) << md;
+  // The patch means' row (planted half as deep: 0.925 / 0.960), "–" for the paper's columns.
+  EXPECT_NE(md.find("| F_min over 22.5° x L/4 patches [-] | – | – | – |"), std::string::npos) << md;
+  EXPECT_NE(md.find("0.925 / 0.960"), std::string::npos) << md;
   const nlohmann::json j = table5Json(t);
   ASSERT_EQ(j["columns"].size(), 5u);
   EXPECT_EQ(j["columns"][0]["oil_whip_1_Hz"]["to_Hz"].get<double>(), 1033);
