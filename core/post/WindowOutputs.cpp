@@ -57,6 +57,7 @@ std::vector<WindowOutput> windowOutputs(const RunLayout& layout, const std::vect
   // Displacements about their window mean.
   const int ix = dofIndex(layout, sensor->xDof), iy = dofIndex(layout, sensor->yDof);
   std::vector<double> dev[2];
+  double orbitSquare = 0.0;  // (x_rms^2 + y_rms^2) / 2 [m^2]
   for (int c = 0; c < 2; ++c) {
     const int i = c == 0 ? ix : iy;
     double mean = 0.0;
@@ -69,6 +70,7 @@ std::vector<WindowOutput> windowOutputs(const RunLayout& layout, const std::vect
       sq += dev[c][k] * dev[c][k];
       peak = std::max(peak, std::abs(dev[c][k]));
     }
+    orbitSquare += 0.5 * sq / double(n);
     const char* axis = c == 0 ? "x" : "y";
     out.push_back({fmt::format("{}.{}_rms", sensor->name, axis), "um", std::sqrt(sq / double(n)) * 1e6});
     out.push_back({fmt::format("{}.{}_peak", sensor->name, axis), "um", peak * 1e6});
@@ -83,6 +85,8 @@ std::vector<WindowOutput> windowOutputs(const RunLayout& layout, const std::vect
   const std::size_t last = std::min(a.size() - 2, std::size_t(std::floor(0.8 * rotor / df)));
   SpectralPeak peak;
   if (last > first) peak = hannPeak(a.data(), a.size(), 0.0, df, first, last);
+  // A "peak" below 1 % of the orbit's RMS radius is the spectrum's floor, not a whirl: none.
+  if (peak.found && !(peak.amplitude >= 0.01 * std::sqrt(orbitSquare))) peak.found = false;
   out.push_back({sensor->name + ".subsync_frequency", "Hz", peak.found ? peak.frequency : 0.0});
   out.push_back({sensor->name + ".subsync_amplitude", "um", peak.found ? peak.amplitude * 1e6 : 0.0});
 

@@ -9,7 +9,9 @@
 //                             0.8X of the window's mean rotor speed, and at least 3 bins
 //                             from DC: where floating-ring whirl and whip live [Hz], [um];
 //                             the amplitude is sqrt((a_x^2 + a_y^2)/2), the radius of a
-//                             circular whirl
+//                             circular whirl; both 0 when the largest peak is below 1 % of
+//                             the orbit's RMS radius (no sub-synchronous whirl, only the
+//                             spectrum's floor, whose level no refinement converges)
 //   <B>.ring_speed_ratio      mean ring speed / mean rotor speed [-]
 //   <film>.F_min              smallest lubricant fraction in the window [-]
 //   <film>.F_min_patch        the same of the fraction's mean over fixed patches of the film

@@ -42,6 +42,8 @@ TEST(WindowOutputs, PlantedWhirlUnbalanceRingAndFilms) {
     s.ringSpeed[0] = 0.25 * rotor + 10.0 * std::sin(pr);
     for (int f = 0; f < 2; ++f) {
       s.minFraction[f] = 0.5 + 0.1 * f + 0.2 * std::cos(pw);
+      s.minPatchFraction[f] = 0.7 + 0.1 * f + 0.1 * std::cos(pw);
+      s.maxPatchPressure[f] = (2e6 + f * 1e6) * (1.0 + 0.25 * std::cos(pw));
       s.minGap[f] = (2e-6 + f * 1e-6) * (1.2 + std::sin(pw));
       s.maxPressure[f] = (3e6 + f * 1e6) * (1.0 + 0.5 * std::cos(pw));
       s.filmForceX[f] = 3.0 * std::cos(pw);
@@ -66,6 +68,18 @@ TEST(WindowOutputs, PlantedWhirlUnbalanceRingAndFilms) {
   EXPECT_NEAR(valueOf(o, "B1.inner.h_min"), 0.4, 2e-3);
   EXPECT_NEAR(valueOf(o, "B1.outer.p_max"), 6.0, 1e-2);
   EXPECT_NEAR(valueOf(o, "B1.inner.force_rms"), 3.0, 1e-12);
+  EXPECT_NEAR(valueOf(o, "B1.inner.F_min_patch"), 0.6, 2e-3);
+  EXPECT_NEAR(valueOf(o, "B1.outer.p_max_patch"), 3.75, 1e-2);
+
+  // The same orbit with the whirl 1e-4 of the synchronous part: below the 1 % floor, no peak.
+  for (RunSample& s : w) {
+    const double pw = 2 * std::numbers::pi * whirl * s.time, pr = 2 * std::numbers::pi * rotor * s.time;
+    s.dof[0] = offset + 1.5e-10 * std::cos(pw) + b * std::cos(pr);
+    s.dof[1] = offset + 1.5e-10 * std::sin(pw) + b * std::sin(pr);
+  }
+  const std::vector<WindowOutput> quiet = windowOutputs(l, w);
+  EXPECT_EQ(valueOf(quiet, "S2.subsync_frequency"), 0.0);
+  EXPECT_EQ(valueOf(quiet, "S2.subsync_amplitude"), 0.0);
 }
 
 TEST(WindowOutputs, RefusesTooFewSamples) {
