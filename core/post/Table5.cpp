@@ -167,6 +167,7 @@ Table5 buildTable5(const RunUpAnalysis& hs, const std::string& hsSource, const R
   // Half-Sommerfeld has no lubricant fraction (F = 1 by definition): no F_min, as in the paper.
   Table5Column& h = t.columns.back();
   h.fMinInner = h.fMinOuter = h.fMinInnerSpeed = h.fMinOuterSpeed = std::numeric_limits<double>::quiet_NaN();
+  h.fMinPatchInner = h.fMinPatchOuter = std::numeric_limits<double>::quiet_NaN();
   t.columns.push_back(table5Column(tp, "Two-phase (rotorsim)", tpSource, diskSensor, bearingSensor));
   const auto& w = sensorOf(tp, diskSensor).waterfall.window;
   const auto& p = tp.params.whip;

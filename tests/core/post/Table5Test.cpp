@@ -100,7 +100,8 @@ TEST_F(Table5Test, MarkdownAndJsonCarryTheRows) {
   EXPECT_NE(md.find("| Synchr. resonance [Hz] | 1133 | 1126 | 1115 |"), std::string::npos) << md;
   EXPECT_NE(md.find("0.850 / 0.920"), std::string::npos) << md;
   // The patch means' row (planted half as deep: 0.925 / 0.960), "–" for the paper's columns.
-  EXPECT_NE(md.find("| F_min over 22.5° x L/4 patches [-] | – | – | – |"), std::string::npos) << md;
+  // The half-Sommerfeld column has no fraction: "–" there too.
+  EXPECT_NE(md.find("| F_min over 22.5° x L/4 patches [-] | – | – | – | – |"), std::string::npos) << md;
   EXPECT_NE(md.find("0.925 / 0.960"), std::string::npos) << md;
   const nlohmann::json j = table5Json(t);
   ASSERT_EQ(j["columns"].size(), 5u);
