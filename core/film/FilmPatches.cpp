@@ -5,19 +5,18 @@
 
 namespace rotorsim {
 
-// Patch (a, b) holds rows i with floor(16 i / N) = a and columns j with floor(4 j / M) = b:
-// the rows and the columns of a patch are contiguous ranges, so the sums run over contiguous
-// stretches of each row without a division per cell.
+// The rows and the columns of a patch are contiguous ranges (firstCellOfPatch), so the sums
+// run over contiguous stretches of each row without a division per cell.
 PatchExtremes patchExtremes(const FilmResult& r) {
   constexpr int P = kPatchesCircumferential * kPatchesAxial;
   double fSum[P] = {}, pSum[P] = {};
   int fCount[P] = {}, pCount[P] = {};
   const int N = r.cellsCircumferential, M = r.cellsAxial;
-  int axialStart[kPatchesAxial + 1];  // first column of each axial patch (smallest j with 4 j >= b M)
-  for (int b = 0; b <= kPatchesAxial; ++b) axialStart[b] = (b * M + kPatchesAxial - 1) / kPatchesAxial;
+  int axialStart[kPatchesAxial + 1];
+  for (int b = 0; b <= kPatchesAxial; ++b) axialStart[b] = firstCellOfPatch(b, kPatchesAxial, M);
   int a = 0;
   for (int i = 0; i < N; ++i) {
-    while ((a + 1) * N <= i * kPatchesCircumferential) ++a;
+    while (i >= firstCellOfPatch(a + 1, kPatchesCircumferential, N)) ++a;
     const std::size_t row = static_cast<std::size_t>(i) * M;
     const double* p = r.pressure.data() + row;
     const double* F = r.fraction.data() + row;

@@ -14,6 +14,11 @@ namespace rotorsim {
 
 inline constexpr int kPatchesCircumferential = 16, kPatchesAxial = 4;
 
+// The first of `cells` cells (along one direction) that lies in patch p of `patches`: cell c
+// is in patch floor(patches c / cells), so patch p holds cells firstCellOfPatch(p) ..
+// firstCellOfPatch(p + 1) - 1, a contiguous range.
+constexpr int firstCellOfPatch(int p, int patches, int cells) { return (p * cells + patches - 1) / patches; }
+
 struct PatchExtremes {
   double minFraction = 1.0;  // smallest patch mean of F [-] (cells held by a supply left out)
   double maxPressure = 0.0;  // largest patch mean of p [Pa, absolute]

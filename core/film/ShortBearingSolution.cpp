@@ -8,6 +8,35 @@
 
 namespace rotorsim {
 
+namespace {
+
+// The kinematics as the closed form sees them: the inner body's eccentricity and velocity
+// relative to the outer body, and the mean surface speed U_m.
+struct RelativeMotion {
+  double ex, ey, vx, vy, Um;
+};
+RelativeMotion relativeMotion(const FilmKinematics& k, double R) {
+  return {k.innerPosition.x - k.outerPosition.x, k.innerPosition.y - k.outerPosition.y,
+          k.innerVelocity.x - k.outerVelocity.x, k.innerVelocity.y - k.outerVelocity.y,
+          0.5 * R * (k.innerSpin + k.outerSpin)};
+}
+
+// Column i's gap h, its slope dh/dx and the source G = U_m dh/dx + dh/dt of the short-bearing
+// equation (the header's d/dz(h^3/(12 eta) dp/dz) = G).
+struct ColumnSource {
+  double h, dhdx, G;
+};
+ColumnSource columnSource(const FilmGrid& g, const RelativeMotion& m, double R, double c, int i) {
+  const double cs = g.cosCentre[i], sn = g.sinCentre[i];
+  ColumnSource s;
+  s.h = c - m.ex * cs - m.ey * sn;
+  s.dhdx = (m.ex * sn - m.ey * cs) / R;
+  s.G = m.Um * s.dhdx + (-m.vx * cs - m.vy * sn);
+  return s;
+}
+
+}  // namespace
+
 void solveShortBearing(const FilmSpec& spec, const FilmGrid& grid, const FilmKinematics& k,
                        FilmResult& result) {
   shortBearingLoads(spec, grid, k, result);
@@ -15,12 +44,8 @@ void solveShortBearing(const FilmSpec& spec, const FilmGrid& grid, const FilmKin
 }
 
 void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k, FilmResult& r) {
-  const double ex = k.innerPosition.x - k.outerPosition.x;
-  const double ey = k.innerPosition.y - k.outerPosition.y;
-  const double vx = k.innerVelocity.x - k.outerVelocity.x;
-  const double vy = k.innerVelocity.y - k.outerVelocity.y;
   const double R = spec.radius, L = spec.length, eta = spec.viscosity, c = spec.clearance;
-  const double Um = 0.5 * R * (k.innerSpin + k.outerSpin);
+  const RelativeMotion m = relativeMotion(k, R);
   const double du = R * (k.outerSpin - k.innerSpin);
   const double pa = spec.ambientPressure;
   const int N = g.columns, nz = spec.cellsAxial;
@@ -29,24 +54,23 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
   // pressure is coefficient * (z^2 - L^2/4) at every cell or 0 at every cell, so a patch's
   // mean is the coefficient times the mean of (z_j^2 - L^2/4) over its axial cells; the
   // largest is that of the central patches.
-  double axialSum[kPatchesAxial] = {};
-  int axialCount[kPatchesAxial] = {};
-  for (int j = 0; j < nz; ++j) {
-    const double z = -0.5 * L + (j + 0.5) * L / nz;
-    axialSum[j * kPatchesAxial / nz] += z * z - 0.25 * L * L;
-    ++axialCount[j * kPatchesAxial / nz];
-  }
   double central = 0.0;
-  for (int q = 0; q < kPatchesAxial; ++q)
-    if (axialCount[q] > 0) central = std::min(central, axialSum[q] / axialCount[q]);
+  for (int q = 0; q < kPatchesAxial; ++q) {
+    const int first = firstCellOfPatch(q, kPatchesAxial, nz), end = firstCellOfPatch(q + 1, kPatchesAxial, nz);
+    double sum = 0.0;
+    for (int j = first; j < end; ++j) {
+      const double z = -0.5 * L + (j + 0.5) * L / nz;
+      sum += z * z - 0.25 * L * L;
+    }
+    if (end > first) central = std::min(central, sum / (end - first));
+  }
   double patchSum[kPatchesCircumferential] = {};
   int patchCount[kPatchesCircumferential] = {}, patch = 0;
   // Column integral of p - p_amb over z, for the pressure-gradient part of the shear.
   auto columnLoad = [&](int i, double& G, double& h) {
-    const double cs = g.cosCentre[i], sn = g.sinCentre[i];
-    h = c - ex * cs - ey * sn;
-    const double dhdx = (ex * sn - ey * cs) / R;
-    G = Um * dhdx + (-vx * cs - vy * sn);
+    const ColumnSource col = columnSource(g, m, R, c, i);
+    h = col.h;
+    G = col.G;
     return G < 0.0 ? -eta * G * L * L * L / (h * h * h) : 0.0;  // integral of (z^2 - L^2/4) = -L^3/6
   };
   // Each column's load once, rolled along (west, this, east): the central difference below
@@ -76,11 +100,11 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
       side += -G * L * g.dx;  // -h^3/(12 eta) dp/dz at both edges
       pMax = std::max(pMax, pa - 6.0 * eta * G / (h * h * h) * 0.25 * L * L);
     }
-    storage += (-vx * g.cosCentre[i] - vy * g.sinCentre[i]) * L * g.dx;
+    storage += (-m.vx * g.cosCentre[i] - m.vy * g.sinCentre[i]) * L * g.dx;
     // The column's load is -eta G L^3 / h^3 where G < 0 (else 0): its coefficient
     // 6 eta G / h^3 times the central patch's factor is load * (-6 central / L^3), applied to
-    // the patch's sum below. The patch index by a multiplication, not a division per column.
-    while ((patch + 1) * N <= i * kPatchesCircumferential) ++patch;
+    // the patch's sum below.
+    while (i >= firstCellOfPatch(patch + 1, kPatchesCircumferential, N)) ++patch;
     patchSum[patch] += load;
     ++patchCount[patch];
   }
@@ -96,7 +120,7 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
   r.sideFlow = side;
   r.supplyFlow = r.grooveFlow = r.holeFlow = 0.0;
   r.storageRate = storage;
-  r.minGap = c - std::hypot(ex, ey);
+  r.minGap = c - std::hypot(m.ex, m.ey);
   r.maxPressure = pMax;
   r.minFraction = 1.0;
   r.newtonIterations = 0;
@@ -106,19 +130,13 @@ void shortBearingLoads(const FilmSpec& spec, const FilmGrid& g, const FilmKinema
 
 void shortBearingFields(const FilmSpec& spec, double viscosity, double clearance, const FilmGrid& g,
                         const FilmKinematics& k, FilmResult& r) {
-  const double ex = k.innerPosition.x - k.outerPosition.x;
-  const double ey = k.innerPosition.y - k.outerPosition.y;
-  const double vx = k.innerVelocity.x - k.outerVelocity.x;
-  const double vy = k.innerVelocity.y - k.outerVelocity.y;
   const double R = spec.radius, L = spec.length, eta = viscosity, c = clearance;
-  const double Um = 0.5 * R * (k.innerSpin + k.outerSpin);
+  const RelativeMotion m = relativeMotion(k, R);
   const double pa = spec.ambientPressure;
   const int N = g.columns, nz = spec.cellsAxial;
   for (int i = 0; i < N; ++i) {
-    const double cs = g.cosCentre[i], sn = g.sinCentre[i];
-    const double h = c - ex * cs - ey * sn;
-    const double dhdx = (ex * sn - ey * cs) / R;
-    const double G = Um * dhdx + (-vx * cs - vy * sn);
+    const ColumnSource col = columnSource(g, m, R, c, i);
+    const double h = col.h, G = col.G;
     // The column's fields through plain pointers: the byte stores of supplyCell may alias
     // anything, and through the vectors every store would reload every array's address.
     const double coefficient = 6.0 * eta * G / (h * h * h);
@@ -143,21 +161,18 @@ namespace rotorsim {
 void shortBearingSensitivities(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k,
                                FilmSensitivities& out) {
   constexpr int kQ = 6;
-  const double ex = k.innerPosition.x - k.outerPosition.x;
-  const double ey = k.innerPosition.y - k.outerPosition.y;
-  const double vx = k.innerVelocity.x - k.outerVelocity.x;
-  const double vy = k.innerVelocity.y - k.outerVelocity.y;
   const double R = spec.radius, L = spec.length, eta = spec.viscosity, c = spec.clearance;
-  const double Um = 0.5 * R * (k.innerSpin + k.outerSpin);
+  const RelativeMotion m = relativeMotion(k, R);
+  const double Um = m.Um;
   const double slide = R * (k.outerSpin - k.innerSpin);
   const int N = g.columns;
   const double L3 = L * L * L;
   // Column load (integral of p - p_amb over z) and its derivatives; the gap and its.
   auto columnLoad = [&](int i, double* dLoad, double& h, double* dh) {
     const double cs = g.cosCentre[i], sn = g.sinCentre[i];
-    h = c - ex * cs - ey * sn;
-    const double dhdx = (ex * sn - ey * cs) / R;
-    const double G = Um * dhdx + (-vx * cs - vy * sn);
+    const ColumnSource col = columnSource(g, m, R, c, i);
+    h = col.h;
+    const double dhdx = col.dhdx, G = col.G;
     const double dG[kQ] = {Um * sn / R, -Um * cs / R, -cs, -sn, dhdx, 0.0};
     const double dhq[kQ] = {-cs, -sn, 0.0, 0.0, 0.0, 0.0};
     const double h3 = h * h * h;

@@ -344,12 +344,12 @@ void RunUpSystem::reducedUnbalance(Eigen::VectorXd& q) const {
   q.noalias() = reduced_.transform.transpose() * fullForce_;
 }
 
-// "whole-step" films (RunUpSettings::filmStages): every stage of this attempt, its start
-// included, sees the films advanced over the whole step h from the accepted history.
 bool RunUpSystem::filmsHaveHistory() const {
   return settings_.model != CavitationModel::HalfSommerfeld && settings_.model != CavitationModel::ShortBearing;
 }
 
+// "whole-step" films (RunUpSettings::filmStages): every stage of this attempt, its start
+// included, sees the films advanced over the whole step h from the accepted history.
 bool RunUpSystem::beginAttempt(double h) {
   attemptStep_ = settings_.filmStages == "whole-step" && filmsHaveHistory() ? h : 0.0;
   return attemptStep_ > 0.0;
