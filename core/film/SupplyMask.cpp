@@ -121,13 +121,38 @@ void markGrooves(const FilmSpec& spec, const FilmGrid& g, SupplyMask& m) {
   m.groovePressure = m.pressure;
   m.grooveEastShare = m.eastShare;
   m.grooveNorthShare = m.northShare;
+  m.holeColumns.clear();
+  m.holeColumns.reserve(g.columns);
+  m.holeColumnListed.assign(g.columns, 0);
+  m.holesMarked = false;
+  m.holeOffset.assign(g.columns, 0.0);
 }
 
 void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k, SupplyMask& m) {
-  std::copy(m.grooveKind.begin(), m.grooveKind.end(), m.kind.begin());
-  std::copy(m.groovePressure.begin(), m.groovePressure.end(), m.pressure.begin());
-  std::copy(m.grooveEastShare.begin(), m.grooveEastShare.end(), m.eastShare.begin());
-  std::copy(m.grooveNorthShare.begin(), m.grooveNorthShare.end(), m.northShare.begin());
+  // Back to the grooves' part: everywhere the first time, then in the columns the last
+  // marking wrote.
+  auto restoreColumn = [&](int i) {
+    for (int j = 0; j < g.solvedAxial; ++j) {
+      const int c = g.cell(i, j);
+      m.kind[c] = m.grooveKind[c];
+      m.pressure[c] = m.groovePressure[c];
+      m.eastShare[c] = m.grooveEastShare[c];
+      m.northShare[c] = m.grooveNorthShare[c];
+    }
+  };
+  if (!m.holesMarked) {
+    std::copy(m.grooveKind.begin(), m.grooveKind.end(), m.kind.begin());
+    std::copy(m.groovePressure.begin(), m.groovePressure.end(), m.pressure.begin());
+    std::copy(m.grooveEastShare.begin(), m.grooveEastShare.end(), m.eastShare.begin());
+    std::copy(m.grooveNorthShare.begin(), m.grooveNorthShare.end(), m.northShare.begin());
+  } else {
+    for (int i : m.holeColumns) {
+      restoreColumn(i);
+      m.holeColumnListed[i] = 0;
+    }
+  }
+  m.holeColumns.clear();
+  m.holesMarked = true;
   const double R = spec.radius;
   for (const SupplyHoles& holes : spec.supply.holes) {
     const double bodyAngle = holes.onOuterBody ? k.outerAngle : k.innerAngle;
@@ -137,9 +162,22 @@ void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k,
     for (int n = 0; n < count; ++n) {
       const double local = listed ? holes.angles[n] : holes.firstAngle + kTwoPi * n / holes.count;
       const double centre = local + bodyAngle;
-      auto x = [&](int i) { return R * wrapAngle(g.phiCentre(i) - centre); };
+      // Columns within the hole's angular half-width (+1 for safety) of its centre; the
+      // faces reach one column further on either side.
+      const int reach = static_cast<int>(std::ceil(r / g.dx)) + 1;
+      const int first = ((nearestColumn(g, centre) - reach) % g.columns + g.columns) % g.columns;
+      const int span = std::min(2 * reach + 1, g.columns);
+      for (int q = -1; q <= span; ++q) {
+        const int i = ((first + q) % g.columns + g.columns) % g.columns;
+        m.holeOffset[i] = R * wrapAngle(g.phiCentre(i) - centre);
+        if (q < span && !m.holeColumnListed[i]) {
+          m.holeColumnListed[i] = 1;
+          m.holeColumns.push_back(i);
+        }
+      }
+      const double* x = m.holeOffset.data();
       auto inside = [&](int i, int j) {
-        const double xi = x(i), z = g.zCentre(j);
+        const double xi = x[i], z = g.zCentre(j);
         return std::abs(xi) <= r && xi * xi + z * z <= r * r;
       };
       // Along the line z = z_j the circle spans |x| <= sqrt(r^2 - z^2).
@@ -147,19 +185,15 @@ void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k,
         const int iFree = westHeld ? (i + 1) % g.columns : i;
         const double z = g.zCentre(j);
         const double xEdge = std::sqrt(std::max(0.0, r * r - z * z));
-        return (std::abs(x(iFree)) - xEdge) / g.dx;
+        return (std::abs(x[iFree]) - xEdge) / g.dx;
       };
       auto north = [&](int i, int j, bool lowerHeld) {
         const double zFree = lowerHeld ? g.zCentre(j + 1) : g.zCentre(j);
-        const double xi = x(i);
+        const double xi = x[i];
         const double zEdge = std::sqrt(std::max(0.0, r * r - xi * xi));
         return (std::abs(zFree) - zEdge) / g.dz;
       };
-      // Columns within the hole's angular half-width (+1 for safety) of its centre.
-      const int reach = static_cast<int>(std::ceil(r / g.dx)) + 1;
-      const int first = nearestColumn(g, centre) - reach;
-      if (!markFeature(g, m, SupplyKind::Hole, holes.pressure, inside, east, north,
-                       (first % g.columns + g.columns) % g.columns, 2 * reach + 1)) {
+      if (!markFeature(g, m, SupplyKind::Hole, holes.pressure, inside, east, north, first, 2 * reach + 1)) {
         const int i = nearestColumn(g, centre);
         forCentralCells(g, [&](int j) {
           m.kind[g.cell(i, j)] = SupplyKind::Hole;

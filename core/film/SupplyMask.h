@@ -29,6 +29,14 @@ struct SupplyMask {
   // The grooves' part, kept so holes can be re-marked over it.
   std::vector<SupplyKind> grooveKind;
   std::vector<double> groovePressure, grooveEastShare, grooveNorthShare;
+  // What markHoles changed over the grooves' part: the columns it wrote (the next marking
+  // restores only these; a hole spans a few columns of a film's hundreds of cells), and each
+  // column's angle to the hole being marked, R * (phi_i - hole centre), wrapped once per
+  // column instead of once per cell and face. Sized by markGrooves.
+  std::vector<int> holeColumns;
+  std::vector<char> holeColumnListed;  // per column: in holeColumns
+  bool holesMarked = false;
+  std::vector<double> holeOffset;
 };
 
 void markGrooves(const FilmSpec& spec, const FilmGrid& grid, SupplyMask& mask);
