@@ -47,5 +47,39 @@ TEST(SupplyHoles, TurningTheRingAndTheJournalTogetherTurnsTheForce) {
   EXPECT_GT(solver.result().supplyFlow, 0.0);
 }
 
+TEST(SupplyHoles, TheFilmIsContinuousAsTheHolesTurnOverTheCells) {
+  // The exact film depends continuously on where a hole sits. As a hole turns, a free cell's
+  // centre nears the hole's edge and then enters it (the cell becomes held): its face
+  // conductance to the hole grows as 1/share and its pressure tends to the hole's, so the
+  // discrete film is continuous too, unless the share is floored too high. Over two columns
+  // in 4 000 equal increments of the ring angle no increment of the force or of the hole
+  // flow may exceed 5x the mean increment (smooth: 3x; a floor of 0.05 of the spacing gave a
+  // jump of 100x, 0.5 % of the force, at every crossing).
+  ReynoldsSolver solver(filmWithHoles({}, 1));
+  const double c = 8.5e-6, eps = 0.6;
+  FilmKinematics k = journalAt(eps, c, 2 * std::numbers::pi * 1500);
+  k.outerSpin = 2 * std::numbers::pi * 450;
+  const double dphi = 2 * std::numbers::pi / 72;
+  const int n = 4000;
+  double prevF = 0, prevQ = 0, maxF = 0, maxQ = 0, sumF = 0, sumQ = 0;
+  for (int s = 0; s <= n; ++s) {
+    k.outerAngle = 1.0 + 2.0 * dphi * s / n;
+    const FilmResult& r = solver.solveStationary(k);
+    ASSERT_TRUE(r.converged);
+    const double F = r.forceOnInner.y, Q = r.holeFlow;
+    if (s > 0) {
+      maxF = std::max(maxF, std::abs(F - prevF));
+      maxQ = std::max(maxQ, std::abs(Q - prevQ));
+      sumF += std::abs(F - prevF);
+      sumQ += std::abs(Q - prevQ);
+    }
+    prevF = F;
+    prevQ = Q;
+  }
+  EXPECT_GT(sumF, 0.0);
+  EXPECT_LT(maxF, 5.0 * sumF / n);
+  EXPECT_LT(maxQ, 5.0 * sumQ / n);
+}
+
 }  // namespace
 }  // namespace rotorsim::test
