@@ -11,6 +11,7 @@ void BandedLU::resize(int n, int kl, int ku) {
   ku_ = ku;
   width_ = kl + ku + 1;
   a_.assign(static_cast<std::size_t>(n) * width_, 0.0);
+  inversePivot_.assign(n, 0.0);
 }
 
 void BandedLU::setZero() { std::fill(a_.begin(), a_.end(), 0.0); }
@@ -39,6 +40,7 @@ __attribute__((target_clones("avx2", "default"))) bool BandedLU::factorize() {
       for (int c = 0; c < count; ++c) dst[c] -= l * src[c];
     }
   }
+  for (int k = 0; k < n_; ++k) inversePivot_[k] = 1.0 / a_[static_cast<std::size_t>(k) * width_ + kl_];
   return true;
 }
 
@@ -50,7 +52,12 @@ bool BandedLU::factorize(const BandMatrix& a) {
 }
 
 // The substitutions are dot products along a row; `omp simd reduction` lets them
-// vectorise (a fixed summation order per build, so runs stay reproducible).
+// vectorise (a fixed summation order per build, so runs stay reproducible). Each row's
+// unknown depends on the one just before it, so that term is kept out of the vector sum and
+// added after it: the sum over the rest of the band does not wait for the previous row, and
+// the chain from row to row is one multiply and one subtract (a multiply by the stored
+// reciprocal of the pivot on the way back) instead of a whole reduction (measured below in
+// tests/bench/bench_film.cpp, BM_BandSolve).
 void BandedLU::solve(double* b) const {
   // Forward: L y = b (unit lower).
   for (int r = 0; r < n_; ++r) {
@@ -58,8 +65,9 @@ void BandedLU::solve(double* b) const {
     const int first = std::max(0, r - kl_);
     double s = 0.0;
 #pragma omp simd reduction(+ : s)
-    for (int c = first; c < r; ++c) s += row[c] * b[c];
+    for (int c = first; c < r - 1; ++c) s += row[c] * b[c];
     b[r] -= s;
+    if (r > first) b[r] -= row[r - 1] * b[r - 1];
   }
   // Backward: U x = y.
   for (int r = n_ - 1; r >= 0; --r) {
@@ -67,8 +75,10 @@ void BandedLU::solve(double* b) const {
     const int last = std::min(n_ - 1, r + ku_);
     double s = 0.0;
 #pragma omp simd reduction(+ : s)
-    for (int c = r + 1; c <= last; ++c) s += row[c] * b[c];
-    b[r] = (b[r] - s) / row[r];
+    for (int c = r + 2; c <= last; ++c) s += row[c] * b[c];
+    b[r] -= s;
+    if (r < last) b[r] -= row[r + 1] * b[r + 1];
+    b[r] *= inversePivot_[r];
   }
 }
 

@@ -35,6 +35,7 @@ class BandedLU {
  private:
   int n_ = 0, kl_ = 0, ku_ = 0, width_ = 0;
   std::vector<float> a_;
+  std::vector<double> inversePivot_;  // 1 / U_kk, for the backward substitution
 };
 
 }  // namespace rotorsim

@@ -7,9 +7,12 @@
 //   build/bin/bench_film --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <numbers>
 
+#include "core/film/BandedLU.h"
 #include "core/film/ReynoldsSolver.h"
 
 namespace {
@@ -151,7 +154,44 @@ void BM_ColdStationary(benchmark::State& state, CavitationModel model) {
   state.counters["newton_per_solve"] = static_cast<double>(iterations) / solves;
 }
 
+// The band kernels alone, at the size of a film grid N_phi x N_z solved on half its width
+// (N_phi N_z / 2 unknowns, N_z sub- and super-diagonals in the folded numbering): a
+// diagonally dominant matrix with every band entry set, factorised once, then one solve
+// (BM_BandSolve, with its right-hand side reset) or one factorisation (BM_BandFactorize, of
+// a fresh copy, the copy timed too) per iteration.
+BandedLU bandMatrix(int nphi, int nz) {
+  const int n = nphi * nz / 2, kl = nz;
+  BandedLU lu;
+  lu.resize(n, kl, kl);
+  for (int r = 0; r < n; ++r)
+    for (int c = std::max(0, r - kl); c <= std::min(n - 1, r + kl); ++c)
+      lu.at(r, c) = r == c ? 4.0f * kl : -1.0f / (1 + std::abs(r - c) + (r * 7 + c * 3) % 5);
+  return lu;
+}
+
+void BM_BandSolve(benchmark::State& state) {
+  BandedLU lu = bandMatrix(state.range(0), state.range(1));
+  lu.factorize();
+  std::vector<double> b(lu.size());
+  for (auto _ : state) {
+    std::fill(b.begin(), b.end(), 1.0);  // a fresh right-hand side (repeated solves would reach denormals)
+    lu.solve(b.data());
+    benchmark::DoNotOptimize(b.data());
+  }
+}
+
+void BM_BandFactorize(benchmark::State& state) {
+  const BandedLU original = bandMatrix(state.range(0), state.range(1));
+  BandedLU lu = original;
+  for (auto _ : state) {
+    lu = original;  // the copy is timed too (PauseTiming costs more than it)
+    benchmark::DoNotOptimize(lu.factorize());
+  }
+}
+
 #define FILM_GRIDS ->Args({32, 8})->Args({64, 16})->Args({128, 24})->Args({128, 32})->Unit(benchmark::kMicrosecond)
+BENCHMARK(BM_BandSolve) FILM_GRIDS;
+BENCHMARK(BM_BandFactorize) FILM_GRIDS;
 BENCHMARK_CAPTURE(BM_WarmStep, two_phase, CavitationModel::TwoPhase) FILM_GRIDS;
 BENCHMARK_CAPTURE(BM_WarmStep, elrod, CavitationModel::Elrod) FILM_GRIDS;
 BENCHMARK_CAPTURE(BM_WarmStep, half_sommerfeld, CavitationModel::HalfSommerfeld) FILM_GRIDS;
