@@ -81,6 +81,8 @@ struct ReynoldsSolver::Impl {
   std::vector<double> hCentre, hFace, hDot;
   // Per solver cell.
   std::vector<double> u, p, F, dpdu, dFdu, Fold, residual, netOutflow, rhs;  // p: gauge [Pa]
+  std::vector<double> uStart;  // a damped Newton step's start
+  static constexpr int kLineSearchHalvings = 6;
   // BDF2 only: the accepted fractions F_n and F_{n-1} and the step that ended at F_n (0: no
   // F_{n-1} yet). A step writes its effective history into Fold, so that the storage term
   // keeps backward Euler's form: h (a0 F - a1 F_n + a2 F_{n-1}) / dt = h (F - Fold) a0 / dt.
@@ -105,7 +107,7 @@ struct ReynoldsSolver::Impl {
     grid = makeFilmGrid(spec);
     const int n = grid.solverCells();
     for (auto* v : {&hCentre, &hFace, &hDot}) v->assign(grid.columns, 0.0);
-    for (auto* v : {&u, &p, &F, &dpdu, &dFdu, &Fold, &residual, &netOutflow, &rhs}) v->assign(n, 0.0);
+    for (auto* v : {&u, &p, &F, &dpdu, &dFdu, &Fold, &residual, &netOutflow, &rhs, &uStart}) v->assign(n, 0.0);
     if (spec.timeScheme == FilmTimeScheme::Bdf2) {
       Faccepted.assign(n, 1.0);
       Fprevious.assign(n, 1.0);
@@ -397,7 +399,13 @@ struct ReynoldsSolver::Impl {
     }
   }
 
-  bool newton(double invDt, double tolerance, int maxIterations) {
+  // Newton on R(u) = 0. Damped (the stationary solves): a correction that does not lower
+  // the residual is halved until it does (up to kLineSearchHalvings times, then taken as it
+  // is). Cells that cross the F(p) kink back and forth made the undamped iteration cycle from
+  // a cold start on fine grids (the run-up's cold start at 333 Hz, 315 K: no convergence at
+  // 128x32, not even by the pseudo-transient fallback). A step's warm-started solve is not
+  // damped: it converges in one or two corrections.
+  bool newton(double invDt, double tolerance, int maxIterations, bool damped = false) {
     const int n = grid.solverCells();
     result.converged = false;
     factorsOf = -1;
@@ -417,11 +425,19 @@ struct ReynoldsSolver::Impl {
       assembledIn ^= 1;
       for (int c = 0; c < n; ++c) rhs[rowOf[c]] = -residual[c];
       jacobian.solve(rhs.data());
-      for (int c = 0; c < n; ++c) {
-        if (fullyHeld(c)) continue;
-        const double before = u[c];
-        u[c] += rhs[rowOf[c]];
-        safeguard(c, before);
+      if (damped) std::copy(u.begin(), u.end(), uStart.begin());
+      double lambda = 1.0;
+      for (int ls = 0;; ++ls) {
+        for (int c = 0; c < n; ++c) {
+          if (fullyHeld(c)) continue;
+          const double before = damped ? uStart[c] : u[c];
+          u[c] = before + lambda * rhs[rowOf[c]];
+          safeguard(c, before);
+        }
+        if (!damped || ls == kLineSearchHalvings) break;
+        mapCells();
+        if (assemble(invDt, false) < norm) break;
+        lambda *= 0.5;
       }
     }
     return false;
@@ -526,7 +542,7 @@ struct ReynoldsSolver::Impl {
     // asks F to meet F_old to ~1e-15; it only matters for dt below ~1e-9 dx/U_m).
     flowScale = std::max(flowScale, 1e-9 * grid.cellArea * spec.clearance * invDt);
     const double tol = stationary ? spec.newtonTolerance : spec.stepTolerance;
-    bool ok = newton(invDt, tol, spec.newtonMaxIterations);
+    bool ok = newton(invDt, tol, spec.newtonMaxIterations, stationary);
     bool fellBack = false;
     if (!ok && stationary) {
       ok = pseudoTransient(k, tol);
@@ -730,14 +746,14 @@ struct ReynoldsSolver::Impl {
     double dt = 0.05 / omega;
     int total = 0;
     for (int s = 0; s < 200; ++s) {
-      if (!newton(1.0 / dt, 1e-6, 40)) {
+      if (!newton(1.0 / dt, 1e-6, 40, true)) {
         dt *= 0.25;
         continue;
       }
       total += result.newtonIterations;
       for (int c = 0; c < grid.solverCells(); ++c) Fold[c] = F[c];
       dt *= 1.5;
-      if (s > 20 && newton(0.0, tol, 30)) {
+      if (s > 20 && newton(0.0, tol, 30, true)) {
         result.newtonIterations += total;
         return true;
       }

@@ -347,7 +347,7 @@ set_tests_properties(cli.run.lumped_case_threads_and_resume_bit_identical PROPER
 # -ffp-contract=off) with Debian 12's compiler and libraries. After a change meant to change
 # the numbers, regenerate it and state why in the commit:
 #   build/bin/rotorsim run --duration 0.01 --threads 1 --quiet --out /tmp/h && sha256sum /tmp/h/timeseries.csv
-set(ROTORSIM_RUNUP_10MS_SHA256 "ddd82c77d1738d4ecdb8874e5525c3bcf8e6a112977b07f70f7d914dd6f7ac6f")
+set(ROTORSIM_RUNUP_10MS_SHA256 "6b18441a01797d641dd60cf0728439d4f3c7f7a8880cc953e9673784c7690388")
 add_test(NAME cli.run.determinism_threads_1_2_stored_hash
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/determinism_hash.sh ${ROTORSIM} ${CMAKE_CURRENT_BINARY_DIR}/determinism
                  ${ROTORSIM_RUNUP_10MS_SHA256})

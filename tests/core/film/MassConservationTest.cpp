@@ -37,6 +37,27 @@ TEST_P(MassConservation, SupplyEqualsSideFlowAtSteadyState) {
   }
 }
 
+TEST(MassConservation, AColdStartConvergesOnAFineGrid) {
+  // The run-up's first film solve: cold oil (315 K, 0.0465 Pa s) at the start speed, 333 Hz
+  // journal, 46 Hz ring, eps = 0.3, from the flooded film on a 128x32 grid. Undamped Newton
+  // cycled on cells crossing the F(p) kink and neither it nor its pseudo-transient fallback
+  // converged (a 256x64 / 128x32 run-up never got past its static equilibrium); the
+  // converged film must conserve the holes' oil as above.
+  FilmSpec s = withPaperHoles(plainBearing(CavitationModel::TwoPhase, 7.5e-3, 5e-3, 8.452e-6, 0.046483, 128, 32));
+  s.temperature = 315.05;
+  for (SupplyHoles& h : s.supply.holes) h.pressure = 3.01e5;
+  ReynoldsSolver solver(s);
+  FilmKinematics k;
+  k.innerPosition = {0.3 * 8.452e-6, 0.0};
+  k.innerSpin = 2 * std::numbers::pi * 333;
+  k.outerSpin = 2 * std::numbers::pi * 45.9;
+  const FilmResult& r = solver.solveStationary(k);
+  ASSERT_TRUE(r.converged);
+  const double couette = 0.5 * 3.75e-3 * (k.innerSpin + k.outerSpin) * 8.452e-6 * 5e-3;
+  EXPECT_LT(std::abs(r.supplyFlow - r.sideFlow - r.storageRate) / couette, 1e-8);
+  EXPECT_LT(r.minFraction, 1.0);
+}
+
 INSTANTIATE_TEST_SUITE_P(MassConservingModels, MassConservation,
                          ::testing::Values(CavitationModel::TwoPhase, CavitationModel::Elrod),
                          [](const auto& info) { return info.param == CavitationModel::TwoPhase ? "TwoPhase" : "Elrod"; });
