@@ -62,7 +62,17 @@ void drawLinePlot(Scene& scene, const FontSet& fonts, PixelRect outer, const Lin
   }
   drawAxes(scene, fonts, axes, xt, yt, d.xLabel, d.yLabel, style);
   drawTitle(scene, axes.area, d.title, style);
-  drawLegend(scene, fonts, axes, legend, style);
+  // A figure's legend goes where it hides no curve. An animation frame (fixed axes) keeps it
+  // top right: a legend that moved as the curves grow would jump about in the video.
+  if (d.xMax > d.xMin) {
+    drawLegend(scene, fonts, axes, legend, style);
+    return;
+  }
+  std::vector<Point2> data;
+  for (const Series& s : d.series)
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) data.push_back({axes.px(s.x[i]), axes.py(s.y[i])});
+  drawLegendAvoiding(scene, fonts, axes, legend, style, data);
 }
 
 Figure renderLinePlotFigure(Renderer& renderer, const LinePlotData& d, const FigureSize& size,

@@ -128,14 +128,21 @@ void drawSeries(Scene& scene, const Axes& axes, const std::vector<double>& x, co
   }
 }
 
-void drawLegend(Scene& scene, const FontSet& fonts, const Axes& axes, const std::vector<LegendEntry>& entries,
-                const PlotStyle& style, bool left) {
-  if (entries.empty()) return;
+namespace {
+struct LegendBox {
+  float w, h, pad, lineLen, rowH;
+};
+LegendBox legendBox(const Scene& scene, const FontSet& fonts, const std::vector<LegendEntry>& entries,
+                    const PlotStyle& style) {
   const float pad = scene.px(style.padPt), lineLen = scene.px(14), rowH = fonts.measure("Ag", style.tickPt).height;
   float textW = 0;
   for (const auto& e : entries) textW = std::max(textW, fonts.measure(e.label, style.tickPt).width);
-  const float w = pad + lineLen + pad + textW + pad, h = pad + rowH * entries.size() + pad;
-  const float x0 = left ? axes.area.x0 + 2 * pad : axes.area.x1 - 2 * pad - w, y0 = axes.area.y0 + 2 * pad;
+  return {pad + lineLen + pad + textW + pad, pad + rowH * entries.size() + pad, pad, lineLen, rowH};
+}
+
+void drawLegendAt(Scene& scene, const std::vector<LegendEntry>& entries, const PlotStyle& style, const LegendBox& b,
+                  float x0, float y0) {
+  const float pad = b.pad, lineLen = b.lineLen, rowH = b.rowH, w = b.w, h = b.h;
   const float lw = std::max(1.0f, scene.px(style.axisLinePt));
   scene.canvas.fillRect(x0, y0, x0 + w, y0 + h, kWhite);
   scene.canvas.strokeRect(x0, y0, x0 + w, y0 + h, lw, {160, 160, 160, 255});
@@ -148,6 +155,37 @@ void drawLegend(Scene& scene, const FontSet& fonts, const Axes& axes, const std:
     else scene.canvas.polyline(seg, dw, entries[k].color);
     scene.texts.push_back({x0 + 2 * pad + lineLen, yc, entries[k].label, style.tickPt, 0.0f, 0.5f});
   }
+}
+}  // namespace
+
+void drawLegend(Scene& scene, const FontSet& fonts, const Axes& axes, const std::vector<LegendEntry>& entries,
+                const PlotStyle& style, bool left) {
+  if (entries.empty()) return;
+  const LegendBox b = legendBox(scene, fonts, entries, style);
+  const float x0 = left ? axes.area.x0 + 2 * b.pad : axes.area.x1 - 2 * b.pad - b.w, y0 = axes.area.y0 + 2 * b.pad;
+  drawLegendAt(scene, entries, style, b, x0, y0);
+}
+
+void drawLegendAvoiding(Scene& scene, const FontSet& fonts, const Axes& axes, const std::vector<LegendEntry>& entries,
+                        const PlotStyle& style, const std::vector<Point2>& data) {
+  if (entries.empty()) return;
+  const LegendBox b = legendBox(scene, fonts, entries, style);
+  const float left = axes.area.x0 + 2 * b.pad, right = axes.area.x1 - 2 * b.pad - b.w;
+  const float top = axes.area.y0 + 2 * b.pad, bottom = axes.area.y1 - 2 * b.pad - b.h;
+  const Point2 corners[4] = {{right, top}, {left, top}, {right, bottom}, {left, bottom}};
+  int best = 0;
+  std::size_t fewest = static_cast<std::size_t>(-1);
+  for (int c = 0; c < 4; ++c) {
+    std::size_t covered = 0;
+    for (const Point2& p : data)
+      if (p.x >= corners[c].x && p.x <= corners[c].x + b.w && p.y >= corners[c].y && p.y <= corners[c].y + b.h)
+        ++covered;
+    if (covered < fewest) {
+      fewest = covered;
+      best = c;
+    }
+  }
+  drawLegendAt(scene, entries, style, b, corners[best].x, corners[best].y);
 }
 
 namespace {

@@ -59,6 +59,11 @@ struct LegendEntry {
 // A framed legend in the top-right (or top-left) corner inside the plot area.
 void drawLegend(Scene& scene, const FontSet& fonts, const Axes& axes, const std::vector<LegendEntry>& entries,
                 const PlotStyle& style, bool left = false);
+// The same in whichever corner (top-right, top-left, bottom-right, bottom-left, in that order
+// of preference) its frame covers the fewest of these data points [px], so that it hides no
+// curve where a corner is free.
+void drawLegendAvoiding(Scene& scene, const FontSet& fonts, const Axes& axes, const std::vector<LegendEntry>& entries,
+                        const PlotStyle& style, const std::vector<Point2>& data);
 
 // A vertical colour bar: the map from valueMin (bottom) to valueMax (top), ticks and
 // label on the right, the data's minimum and maximum marked on the bar and printed.

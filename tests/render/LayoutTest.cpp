@@ -106,6 +106,45 @@ TEST_P(FigureLayout, TextsInsideTheImageAndApart) {
   }
 }
 
+TEST(LinePlotLegend, MovesToAFreeCornerRatherThanHideACurve) {
+  // A curve that runs along the top right (the two-phase third whip's eccentricity at 0.86,
+  // 2700-3000 Hz, sat under the legend of the study's Fig. 12): the legend goes to the free top
+  // left. A curve that leaves the top right free keeps it there (the golden figures), and so
+  // does an animation frame (fixed axes), whose legend must not jump as the curves grow.
+  const FontSet fonts(100);
+  auto legendTextX = [&](const std::vector<double>& y, bool animation = false) {
+    LinePlotData d;
+    d.title = "t";
+    d.xLabel = "x [-]";
+    d.yLabel = "y [-]";
+    d.yMin = 0, d.yMax = 1;
+    if (animation) d.xMin = 0, d.xMax = 1;
+    Series c;
+    c.name = "the curve";
+    for (int i = 0; i <= 100; ++i) {
+      c.x.push_back(i / 100.0);
+      c.y.push_back(y[i]);
+    }
+    d.series.push_back(c);
+    Scene s;
+    s.width = 600;
+    s.height = 400;
+    s.dpi = 100;
+    drawLinePlot(s, fonts, {0, 0, 600, 400}, d);
+    for (const TextItem& t : s.texts)
+      if (t.text == "the curve") return t.x;
+    return -1.0f;
+  };
+  std::vector<double> highRight(101), low(101);
+  for (int i = 0; i <= 100; ++i) {
+    highRight[i] = i >= 60 ? 0.95 : 0.1;
+    low[i] = 0.1;
+  }
+  EXPECT_LT(legendTextX(highRight), 300.0f);
+  EXPECT_GT(legendTextX(low), 300.0f);
+  EXPECT_GT(legendTextX(highRight, true), 300.0f);
+}
+
 // Golden size; double column (175 x 110 mm) and single column (85 x 110 mm) at 300 dpi.
 // (The two stacked field panels need about 100 mm of height at 85 mm width: at 85 x 70 mm
 // the colour-bar label "Lubricant fraction F [−]" is longer than its bar even at 7 pt.)
