@@ -435,6 +435,9 @@ struct ReynoldsSolver::Impl {
           safeguard(c, before);
         }
         if (!damped || ls == kLineSearchHalvings) break;
+        // The trial's residual alone: the next iteration assembles it again with J, but
+        // assembling J in every trial, rejected ones included, was slower (fine-grid start
+        // 29.0-30.4 against 26.0-28.4 s CPU).
         mapCells();
         if (assemble(invDt, false) < norm) break;
         lambda *= 0.5;

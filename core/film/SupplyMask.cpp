@@ -128,14 +128,13 @@ void markGrooves(const FilmSpec& spec, const FilmGrid& g, SupplyMask& m) {
   m.holeColumns.clear();
   m.holeColumns.reserve(g.columns);
   m.holeColumnListed.assign(g.columns, 0);
-  m.holesMarked = false;
   m.holeOffset.assign(g.columns, 0.0);
 }
 
 void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k, SupplyMask& m) {
-  // Back to the grooves' part: everywhere the first time, then in the columns the last
-  // marking wrote.
-  auto restoreColumn = [&](int i) {
+  // Back to the grooves' part in the columns the last marking wrote (markGrooves leaves the
+  // mask equal to its grooves' part, with no such columns).
+  for (int i : m.holeColumns) {
     for (int j = 0; j < g.solvedAxial; ++j) {
       const int c = g.cell(i, j);
       m.kind[c] = m.grooveKind[c];
@@ -143,20 +142,9 @@ void markHoles(const FilmSpec& spec, const FilmGrid& g, const FilmKinematics& k,
       m.eastShare[c] = m.grooveEastShare[c];
       m.northShare[c] = m.grooveNorthShare[c];
     }
-  };
-  if (!m.holesMarked) {
-    std::copy(m.grooveKind.begin(), m.grooveKind.end(), m.kind.begin());
-    std::copy(m.groovePressure.begin(), m.groovePressure.end(), m.pressure.begin());
-    std::copy(m.grooveEastShare.begin(), m.grooveEastShare.end(), m.eastShare.begin());
-    std::copy(m.grooveNorthShare.begin(), m.grooveNorthShare.end(), m.northShare.begin());
-  } else {
-    for (int i : m.holeColumns) {
-      restoreColumn(i);
-      m.holeColumnListed[i] = 0;
-    }
+    m.holeColumnListed[i] = 0;
   }
   m.holeColumns.clear();
-  m.holesMarked = true;
   const double R = spec.radius;
   for (const SupplyHoles& holes : spec.supply.holes) {
     const double bodyAngle = holes.onOuterBody ? k.outerAngle : k.innerAngle;

@@ -35,7 +35,6 @@ struct SupplyMask {
   // column instead of once per cell and face. Sized by markGrooves.
   std::vector<int> holeColumns;
   std::vector<char> holeColumnListed;  // per column: in holeColumns
-  bool holesMarked = false;
   std::vector<double> holeOffset;
 };
 
